@@ -1,0 +1,350 @@
+//! Sweep-and-prune with insertion sort (temporal coherence) and Verlet-enlarged boxes.
+//!
+//! Each bounded finite body gets a box enlarged by the Verlet distance. The boxes and the
+//! sorted bound lists are refreshed only when some body's tight box has left its enlarged box;
+//! then every axis is insertion-sorted, and each swap of a lower bound past an upper bound adds
+//! (if the boxes now overlap on every axis) or removes (if they stopped overlapping) the
+//! potential interaction. Unbounded bodies (infinite walls) stay out of the sorted lists and are
+//! tested against every finite box at each refresh, so they never break the sort.
+
+use super::{overlap, BoundFunctor};
+use crate::body::Body;
+use crate::error::SimError;
+use crate::interaction::Interactions;
+use crate::math::{Dim, Linear, Real};
+use crate::parallel;
+use crate::shape::ShapeSet;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug)]
+struct SapBound {
+    coord: Real,
+    id: u32,
+    is_min: bool,
+}
+
+/// The broad phase (SudoDEM `InsertionSortCollider`).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct InsertionSortCollider {
+    /// Bounding functors: the shape kinds it bounds.
+    pub bound_functors: Vec<BoundFunctor>,
+    /// Verlet distance: absolute if ≥ 0, else a fraction of the smallest body radius.
+    pub verlet_dist: Real,
+    /// Number of refreshes of the boxes and sorted lists (read-only).
+    pub num_updates: u64,
+    /// Number of full re-initialisations (read-only).
+    pub num_reinit: u64,
+    #[serde(skip)]
+    st: SapState,
+}
+
+#[derive(Clone, Debug, Default)]
+struct SapState {
+    ready: bool,
+    bodies_version: u64,
+    nbodies: usize,
+    verlet: Real,
+    lo: Vec<Real>,
+    hi: Vec<Real>,
+    in_sap: Vec<bool>,
+    finite: Vec<u32>,
+    infinite: Vec<u32>,
+    axes: Vec<Vec<SapBound>>,
+}
+
+impl Default for InsertionSortCollider {
+    fn default() -> Self {
+        InsertionSortCollider {
+            bound_functors: vec![],
+            verlet_dist: -0.5,
+            num_updates: 0,
+            num_reinit: 0,
+            st: SapState::default(),
+        }
+    }
+}
+
+/// May two bodies interact at all (mask overlap, one of them dynamic)?
+#[inline]
+fn may_collide<D: Dim>(a: &Body<D>, b: &Body<D>) -> bool {
+    (a.mask & b.mask) != 0 && (a.dynamic || b.dynamic)
+}
+
+impl InsertionSortCollider {
+    /// A collider with the given bounding functors and Verlet distance.
+    pub fn new(bound_functors: Vec<BoundFunctor>, verlet_dist: Real) -> Self {
+        InsertionSortCollider {
+            bound_functors,
+            verlet_dist,
+            ..Default::default()
+        }
+    }
+
+    /// Forget the sorted state (the next run re-initialises).
+    pub fn invalidate(&mut self) {
+        self.st.ready = false;
+    }
+
+    /// The Verlet distance in use (absolute), once initialised.
+    pub fn verlet_distance(&self) -> Real {
+        self.st.verlet
+    }
+
+    /// Run the broad phase: refresh boxes if needed and update the potential interactions.
+    pub fn run<D: Dim>(
+        &mut self,
+        bodies: &[Body<D>],
+        inter: &mut Interactions<D>,
+        bodies_version: u64,
+    ) -> Result<(), SimError> {
+        let n = D::N;
+        if !self.st.ready
+            || self.st.bodies_version != bodies_version
+            || self.st.nbodies != bodies.len()
+        {
+            return self.reinit(bodies, inter, bodies_version);
+        }
+        // Has any finite body left its enlarged box?
+        let st = &self.st;
+        let left = parallel::any(bodies.len(), 1024, |b| {
+            if !st.in_sap[b] {
+                return false;
+            }
+            let body = &bodies[b];
+            let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
+            (0..n).any(|k| bb.min.get(k) < st.lo[b * n + k] || bb.max.get(k) > st.hi[b * n + k])
+        }) || st.infinite.iter().any(|&w| {
+            let body = &bodies[w as usize];
+            let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
+            (0..n).any(|k| {
+                bb.min.get(k) < st.lo[w as usize * n + k]
+                    || bb.max.get(k) > st.hi[w as usize * n + k]
+            })
+        });
+        if !left {
+            return Ok(());
+        }
+        self.num_updates += 1;
+        self.update_boxes(bodies);
+        // Insertion sort of every axis, with pair updates on min/max swaps.
+        let SapState { lo, hi, axes, .. } = &mut self.st;
+        for (k, axis) in axes.iter_mut().enumerate() {
+            for e in axis.iter_mut() {
+                let b = e.id as usize * n + k;
+                e.coord = if e.is_min { lo[b] } else { hi[b] };
+            }
+            for i in 1..axis.len() {
+                let x = axis[i];
+                let mut j = i;
+                while j > 0 && axis[j - 1].coord > x.coord {
+                    let y = axis[j - 1];
+                    if x.is_min && !y.is_min {
+                        let (a, b) = (x.id as usize, y.id as usize);
+                        if overlap(
+                            &lo[a * n..a * n + n],
+                            &hi[a * n..a * n + n],
+                            &lo[b * n..b * n + n],
+                            &hi[b * n..b * n + n],
+                        ) && may_collide(&bodies[a], &bodies[b])
+                        {
+                            insert_ordered(inter, bodies, x.id, y.id);
+                        }
+                    } else if !x.is_min && y.is_min {
+                        inter.erase(x.id, y.id);
+                    }
+                    axis[j] = y;
+                    j -= 1;
+                }
+                axis[j] = x;
+            }
+        }
+        self.update_infinite(bodies, inter);
+        Ok(())
+    }
+
+    fn update_boxes<D: Dim>(&mut self, bodies: &[Body<D>]) {
+        let n = D::N;
+        let v = self.st.verlet;
+        let st = &mut self.st;
+        for (b, body) in bodies.iter().enumerate() {
+            if !(st.in_sap[b] || st.infinite.contains(&(b as u32))) {
+                continue;
+            }
+            let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
+            for k in 0..n {
+                st.lo[b * n + k] = bb.min.get(k) - v;
+                st.hi[b * n + k] = bb.max.get(k) + v;
+            }
+        }
+    }
+
+    fn update_infinite<D: Dim>(&mut self, bodies: &[Body<D>], inter: &mut Interactions<D>) {
+        let n = D::N;
+        let st = &self.st;
+        for &w in &st.infinite {
+            let wi = w as usize;
+            for &b in &st.finite {
+                let bi = b as usize;
+                let ov = overlap(
+                    &st.lo[wi * n..wi * n + n],
+                    &st.hi[wi * n..wi * n + n],
+                    &st.lo[bi * n..bi * n + n],
+                    &st.hi[bi * n..bi * n + n],
+                );
+                if ov && may_collide(&bodies[wi], &bodies[bi]) {
+                    insert_ordered(inter, bodies, w, b);
+                } else if !ov {
+                    inter.erase(w, b);
+                }
+            }
+        }
+    }
+
+    fn reinit<D: Dim>(
+        &mut self,
+        bodies: &[Body<D>],
+        inter: &mut Interactions<D>,
+        version: u64,
+    ) -> Result<(), SimError> {
+        let n = D::N;
+        self.num_reinit += 1;
+        self.num_updates += 1;
+        let nb = bodies.len();
+        let mut st = SapState {
+            bodies_version: version,
+            nbodies: nb,
+            ..Default::default()
+        };
+        st.lo = vec![0.0; nb * n];
+        st.hi = vec![0.0; nb * n];
+        st.in_sap = vec![false; nb];
+        let mut min_r = Real::INFINITY;
+        for (b, body) in bodies.iter().enumerate() {
+            if !body.bounded {
+                continue;
+            }
+            let kind = body.shape.kind();
+            if !self.bound_functors.iter().any(|f| f.kind() == kind) {
+                return Err(SimError::MissingBoundFunctor(
+                    b,
+                    kind.name().into(),
+                    BoundFunctor::for_kind(kind).name().into(),
+                ));
+            }
+            let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
+            if bb.is_finite() {
+                st.in_sap[b] = true;
+                st.finite.push(b as u32);
+            } else {
+                st.infinite.push(b as u32);
+            }
+            if let Some(r) = body.shape.radius() {
+                min_r = min_r.min(r);
+            }
+        }
+        st.verlet = if self.verlet_dist >= 0.0 {
+            self.verlet_dist
+        } else if min_r.is_finite() {
+            -self.verlet_dist * min_r
+        } else {
+            0.0
+        };
+        self.st = st;
+        self.update_boxes(bodies);
+        let st = &mut self.st;
+        st.axes = (0..n)
+            .map(|k| {
+                let mut v: Vec<SapBound> = Vec::with_capacity(2 * st.finite.len());
+                for &b in &st.finite {
+                    v.push(SapBound {
+                        coord: st.lo[b as usize * n + k],
+                        id: b,
+                        is_min: true,
+                    });
+                    v.push(SapBound {
+                        coord: st.hi[b as usize * n + k],
+                        id: b,
+                        is_min: false,
+                    });
+                }
+                v.sort_by(|a, b| a.coord.total_cmp(&b.coord).then(b.is_min.cmp(&a.is_min)));
+                v
+            })
+            .collect();
+        // Drop interactions whose boxes no longer overlap (or whose bodies vanished).
+        let stale: Vec<(u32, u32)> = inter
+            .list
+            .iter()
+            .filter(|i| {
+                let (a, b) = (i.id1 as usize, i.id2 as usize);
+                a >= nb
+                    || b >= nb
+                    || !bodies[a].bounded
+                    || !bodies[b].bounded
+                    || !overlap(
+                        &st.lo[a * n..a * n + n],
+                        &st.hi[a * n..a * n + n],
+                        &st.lo[b * n..b * n + n],
+                        &st.hi[b * n..b * n + n],
+                    )
+            })
+            .map(|i| (i.id1, i.id2))
+            .collect();
+        for (a, b) in stale {
+            inter.erase(a, b);
+        }
+        // Sweep along axis 0 to create the potential interactions.
+        let mut open: Vec<u32> = Vec::new();
+        let mut slot = vec![usize::MAX; nb];
+        for e in &st.axes[0] {
+            let a = e.id as usize;
+            if e.is_min {
+                for &o in &open {
+                    let b = o as usize;
+                    if overlap(
+                        &st.lo[a * n..a * n + n],
+                        &st.hi[a * n..a * n + n],
+                        &st.lo[b * n..b * n + n],
+                        &st.hi[b * n..b * n + n],
+                    ) && may_collide(&bodies[a], &bodies[b])
+                    {
+                        insert_ordered(inter, bodies, o, e.id);
+                    }
+                }
+                slot[a] = open.len();
+                open.push(e.id);
+            } else {
+                let s = slot[a];
+                let last = *open.last().unwrap();
+                open.swap_remove(s);
+                if last != e.id {
+                    slot[last as usize] = s;
+                }
+            }
+        }
+        self.st.ready = true;
+        self.update_infinite(bodies, inter);
+        Ok(())
+    }
+}
+
+/// Insert a potential interaction with the ids in functor order (unbounded/wall shapes first,
+/// otherwise the smaller id first).
+fn insert_ordered<D: Dim>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32) {
+    let (ka, kb) = (
+        bodies[a as usize].shape.kind(),
+        bodies[b as usize].shape.kind(),
+    );
+    let a_first = match (
+        crate::contact::first_rank(ka),
+        crate::contact::first_rank(kb),
+    ) {
+        (ra, rb) if ra != rb => ra < rb,
+        _ => a < b,
+    };
+    if a_first {
+        inter.insert(a, b);
+    } else {
+        inter.insert(b, a);
+    }
+}

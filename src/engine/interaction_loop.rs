@@ -1,0 +1,252 @@
+//! `InteractionLoop`: narrow phase → physics (once per new contact) → law, in parallel over
+//! interactions; then the deterministic force assembly, in parallel over bodies.
+
+use crate::body::Body;
+use crate::contact::NarrowPhase;
+use crate::error::SimError;
+use crate::interaction::{ContactGeom, Interaction};
+use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
+use crate::material::{Material, MaterialKind};
+use crate::math::{Dim, Linear, Real};
+use crate::parallel;
+use crate::scene::Scene;
+use crate::shape::{ShapeKind, ShapeSet};
+use serde::{Deserialize, Serialize};
+
+/// The interaction loop with its functors (SudoDEM `InteractionLoop([Ig2...],[Ip2...],[Law2...])`).
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct InteractionLoop {
+    /// Geometry functors.
+    pub geom_functors: Vec<GeomFunctor>,
+    /// Physics functors.
+    pub phys_functors: Vec<PhysFunctor>,
+    /// Laws (the first one is used).
+    pub law_functors: Vec<LawFunctor>,
+    #[serde(skip)]
+    checked_version: Option<u64>,
+}
+
+const PAR_MIN: usize = 512;
+
+impl InteractionLoop {
+    /// A loop with the given functors.
+    pub fn new(geom: Vec<GeomFunctor>, phys: Vec<PhysFunctor>, law: Vec<LawFunctor>) -> Self {
+        InteractionLoop {
+            geom_functors: geom,
+            phys_functors: phys,
+            law_functors: law,
+            checked_version: None,
+        }
+    }
+
+    fn has_geom(&self, a: ShapeKind, b: ShapeKind) -> bool {
+        self.geom_functors.iter().any(|g| {
+            let (ga, gb) = g.kinds();
+            (ga, gb) == (a, b) || (ga, gb) == (b, a)
+        })
+    }
+
+    fn phys_for(&self, a: MaterialKind, b: MaterialKind) -> Option<PhysFunctor> {
+        // The most specific functor first.
+        [PhysFunctor::RolFrict, PhysFunctor::Frict]
+            .into_iter()
+            .find(|p| self.phys_functors.contains(p) && p.accepts(a, b))
+    }
+
+    /// Check that every pair of shapes and materials that can meet has its functors.
+    fn check<D: Dim>(&self, bodies: &[Body<D>], materials: &[Material]) -> Result<(), SimError> {
+        // Per shape kind: first body, count, any dynamic, unbounded.
+        let mut kinds: Vec<(ShapeKind, usize, usize, bool, bool)> = Vec::new();
+        for b in bodies.iter().filter(|b| b.bounded) {
+            let k = b.shape.kind();
+            let unb = b.shape.radius().is_none();
+            match kinds.iter_mut().find(|e| e.0 == k) {
+                Some(e) => {
+                    e.2 += 1;
+                    e.3 |= b.dynamic;
+                }
+                None => kinds.push((k, b.id, 1, b.dynamic, unb)),
+            }
+        }
+        for (i, a) in kinds.iter().enumerate() {
+            for b in &kinds[i..] {
+                let possible = if a.0 == b.0 {
+                    a.2 >= 2 && a.3 && !a.4
+                } else {
+                    (a.3 || b.3) && !(a.4 && b.4)
+                };
+                if possible && !self.has_geom(a.0, b.0) {
+                    let need = GeomFunctor::for_kinds(a.0, b.0)
+                        .map(|g| g.name())
+                        .unwrap_or("a functor for this pair");
+                    let other = if a.0 == b.0 {
+                        bodies
+                            .iter()
+                            .filter(|x| x.bounded && x.shape.kind() == a.0)
+                            .nth(1)
+                            .map(|x| x.id)
+                            .unwrap_or(a.1)
+                    } else {
+                        b.1
+                    };
+                    return Err(SimError::MissingGeomFunctor(
+                        a.0.name().into(),
+                        b.0.name().into(),
+                        a.1,
+                        other,
+                        format!("{need}()"),
+                    ));
+                }
+            }
+        }
+        // Materials of bounded bodies.
+        let mut mats: Vec<(MaterialKind, usize)> = Vec::new();
+        for b in bodies.iter().filter(|b| b.bounded) {
+            let Some(m) = materials.get(b.material) else {
+                return Err(SimError::NotFound(format!(
+                    "body #{} refers to material {} but O.materials has {}",
+                    b.id,
+                    b.material,
+                    materials.len()
+                )));
+            };
+            if !mats.iter().any(|e| e.0 == m.kind()) {
+                mats.push((m.kind(), b.id));
+            }
+        }
+        for (i, a) in mats.iter().enumerate() {
+            for b in &mats[i..] {
+                if self.phys_for(a.0, b.0).is_none() {
+                    let need = if a.0 == MaterialKind::RolFrict && b.0 == MaterialKind::RolFrict {
+                        "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys()"
+                    } else {
+                        "Ip2_FrictMat_FrictMat_FrictPhys()"
+                    };
+                    return Err(SimError::MissingPhysFunctor(
+                        a.0.name().into(),
+                        b.0.name().into(),
+                        a.1,
+                        b.1,
+                        need.into(),
+                    ));
+                }
+            }
+        }
+        if self.law_functors.is_empty() && bodies.len() >= 2 {
+            return Err(SimError::MissingLaw(
+                0,
+                1,
+                "Law2_ScGeom_FrictPhys_CundallStrack()".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Run on the scene: update every interaction, then add contact forces to the bodies.
+    pub fn run<D: Dim>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
+        if self.checked_version != Some(scene.bodies_version) {
+            self.check(&scene.bodies, &scene.materials)?;
+            self.checked_version = Some(scene.bodies_version);
+        }
+        let dt = scene.dt;
+        let iter = scene.iter as i64;
+        let bodies = &scene.bodies;
+        let materials = &scene.materials;
+        let law = self
+            .law_functors
+            .first()
+            .copied()
+            .unwrap_or(LawFunctor::CundallStrack);
+        let rolling = law.rolling();
+        let this = &*self;
+        parallel::for_each_mut(&mut scene.interactions.list, PAR_MIN, |_, i| {
+            update_interaction(this, i, bodies, materials, dt, iter, rolling);
+        });
+        // Force assembly: each body sums its interactions in increasing interaction order.
+        let nb = scene.bodies.len();
+        let (start, adj, list) = scene.interactions.adjacency(nb);
+        let forces = &mut scene.forces;
+        parallel::for_each_mut(&mut forces.fb, PAR_MIN, |b, fb| {
+            let (s, e) = (start[b] as usize, start[b + 1] as usize);
+            if s == e {
+                return;
+            }
+            let mut f = D::V::zero();
+            let mut t = D::A::zero();
+            for &code in &adj[s..e] {
+                let i = &list[(code >> 1) as usize];
+                if code & 1 == 0 {
+                    f -= i.force;
+                    t += i.torque1;
+                } else {
+                    f += i.force;
+                    t += i.torque2;
+                }
+            }
+            fb.0 += f;
+            fb.1 += t;
+        });
+        Ok(())
+    }
+}
+
+#[inline]
+fn update_interaction<D: Dim>(
+    lp: &InteractionLoop,
+    i: &mut Interaction<D>,
+    bodies: &[Body<D>],
+    materials: &[Material],
+    dt: Real,
+    iter: i64,
+    rolling: bool,
+) {
+    let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+    let Some(t) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state)
+    else {
+        if i.geom.is_some() {
+            i.reset();
+        }
+        return;
+    };
+    let (s1, s2) = (&b1.state, &b2.state);
+    let c = t.contact_point;
+    let v1 = s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos));
+    let v2 = s2.vel + D::ang_cross(&s2.ang_vel, &(c - s2.pos));
+    let rel = v2 - v1;
+    let n = t.normal;
+    let vt = rel - n * rel.dot(&n);
+    let prev_normal = i.geom.as_ref().map(|g| g.normal).unwrap_or(n);
+    let geom = ContactGeom {
+        normal: n,
+        depth: t.depth,
+        contact_point: c,
+        point1: t.point1,
+        point2: t.point2,
+        shear_inc: vt * dt,
+        rel_vel: rel,
+        prev_normal,
+        twist_angle: 0.5 * dt * D::spin_about(&n, &(s1.ang_vel + s2.ang_vel)),
+        rel_rot: (s2.ang_vel - s1.ang_vel) * dt,
+        radii: t.radii,
+    };
+    if i.phys.is_none() {
+        let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
+        let Some(pf) = lp.phys_for(m1.kind(), m2.kind()) else {
+            return;
+        };
+        i.phys = Some(pf.make::<D>(m1, m2, t.radii));
+        i.iter_made_real = iter;
+    }
+    let m_eff = match (b1.dynamic, b2.dynamic) {
+        (true, true) => s1.mass * s2.mass / (s1.mass + s2.mass),
+        (true, false) => s1.mass,
+        (false, true) => s2.mass,
+        _ => 0.0,
+    };
+    let phys = i.phys.as_mut().unwrap();
+    let out = linear::apply(&geom, phys, &s1.pos, &s2.pos, m_eff, rolling);
+    i.geom = Some(geom);
+    i.force = out.force;
+    i.torque1 = out.torque1;
+    i.torque2 = out.torque2;
+}

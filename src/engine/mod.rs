@@ -1,0 +1,74 @@
+//! Engines: what a time step runs, in the order of the scene's engine list.
+
+mod interaction_loop;
+mod newton;
+mod periodic;
+
+pub use crate::collider::InsertionSortCollider;
+pub use interaction_loop::InteractionLoop;
+pub use newton::NewtonIntegrator;
+pub use periodic::PeriodicSchedule;
+
+use serde::{Deserialize, Serialize};
+
+/// One engine of the scene's loop.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub enum Engine {
+    /// `ForceResetter`: zero forces and torques, then add the permanent ones.
+    ForceResetter,
+    /// `InsertionSortCollider`: the broad phase.
+    Collider(InsertionSortCollider),
+    /// `InteractionLoop`: narrow phase, physics, law and force assembly.
+    InteractionLoop(InteractionLoop),
+    /// `NewtonIntegrator`: motion.
+    Newton(NewtonIntegrator),
+    /// An engine run outside the core (e.g. a Python `PyRunner`): the scene yields to its
+    /// driver when the schedule is due. `command` is kept for display and checkpoints.
+    External {
+        /// When it runs.
+        schedule: PeriodicSchedule,
+        /// What it runs (interpreted by the driver).
+        command: String,
+    },
+}
+
+/// An engine with its common attributes (`label`, `dead`).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EngineSlot {
+    /// The engine.
+    pub engine: Engine,
+    /// Label (name under which scripts reach it).
+    pub label: String,
+    /// Skipped when true.
+    pub dead: bool,
+    /// Number of times it ran.
+    pub exec_count: u64,
+}
+
+impl EngineSlot {
+    /// A live, unlabelled engine.
+    pub fn new(engine: Engine) -> Self {
+        EngineSlot {
+            engine,
+            label: String::new(),
+            dead: false,
+            exec_count: 0,
+        }
+    }
+    /// SudoDEM class name of the engine.
+    pub fn class_name(&self) -> &'static str {
+        match &self.engine {
+            Engine::ForceResetter => "ForceResetter",
+            Engine::Collider(_) => "InsertionSortCollider",
+            Engine::InteractionLoop(_) => "InteractionLoop",
+            Engine::Newton(_) => "NewtonIntegrator",
+            Engine::External { .. } => "PyRunner",
+        }
+    }
+}
+
+impl From<Engine> for EngineSlot {
+    fn from(e: Engine) -> Self {
+        EngineSlot::new(e)
+    }
+}

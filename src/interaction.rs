@@ -1,0 +1,310 @@
+//! Interactions (potential and real contacts) and their container.
+
+use crate::math::{Dim, Linear, Real};
+use rustc_hash::FxHashMap;
+use serde::{Deserialize, Serialize};
+
+/// Contact geometry of a touching pair (SudoDEM's `ScGeom` and its non-spherical cousins).
+/// The normal points from body 1 to body 2.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct ContactGeom<D: Dim> {
+    /// Unit normal, from body 1 to body 2.
+    pub normal: D::V,
+    /// Penetration depth (> 0 when overlapping).
+    pub depth: Real,
+    /// Contact point (midway between the two surface points).
+    pub contact_point: D::V,
+    /// Deepest point of body 1 inside body 2 (on body 1's surface).
+    pub point1: D::V,
+    /// Deepest point of body 2 inside body 1 (on body 2's surface).
+    pub point2: D::V,
+    /// Tangential relative displacement of this step (body 2 relative to body 1).
+    pub shear_inc: D::V,
+    /// Relative velocity of body 2 w.r.t. body 1 at the contact point.
+    pub rel_vel: D::V,
+    /// Normal of the previous step (equal to `normal` for a new contact).
+    pub prev_normal: D::V,
+    /// Twist angle of this step about the normal (mean spin × dt), for the frame rotation.
+    pub twist_angle: Real,
+    /// Relative rotation increment of body 2 w.r.t. body 1 in this step.
+    pub rel_rot: D::A,
+    /// Radii of the two bodies for the rolling law (a wall takes the other body's radius).
+    pub radii: [Real; 2],
+}
+
+/// Rolling/twisting resistance parameters of a contact (Eq. 5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RollingParams {
+    /// Rolling stiffness kr = 0.25 β² kn r1 r2.
+    pub kr: Real,
+    /// Twisting stiffness ktw = 0.5 β² kt r1 r2.
+    pub ktw: Real,
+    /// Rolling cap |Mr| ≤ roll_cap · fn (= 0.25 ξ β r); `None`: uncapped.
+    pub roll_cap: Option<Real>,
+    /// Twisting cap |Mt| ≤ twist_cap · fn (= 0.65 β μ r).
+    pub twist_cap: Real,
+}
+
+/// Contact physics: parameters fixed when the contact forms, and the forces of the law.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct ContactPhys<D: Dim> {
+    /// Normal stiffness kn.
+    pub kn: Real,
+    /// Tangential stiffness ks.
+    pub ks: Real,
+    /// tan φ of the Coulomb cap.
+    pub tan_phi: Real,
+    /// Normal viscous damping ratio βn (Eq. 2b).
+    pub betan: Real,
+    /// Tangential viscous damping ratio βs (Eq. 2b).
+    pub betas: Real,
+    /// Rolling resistance parameters (RolFrictPhys), if any.
+    pub rolling: Option<RollingParams>,
+    /// Elastic normal force on body 2.
+    pub normal_force: D::V,
+    /// Elastic (Coulomb-capped) shear force on body 2.
+    pub shear_force: D::V,
+    /// Normal viscous force on body 2.
+    pub normal_viscous: D::V,
+    /// Tangential viscous force on body 2.
+    pub shear_viscous: D::V,
+    /// Rolling moment on body 2.
+    pub moment_bending: D::A,
+    /// Twisting moment on body 2.
+    pub moment_twist: D::A,
+    /// Whether the contact slid in the last step.
+    pub sliding: bool,
+}
+
+impl<D: Dim> ContactPhys<D> {
+    /// Physics with the given parameters and zero forces.
+    pub fn new(
+        kn: Real,
+        ks: Real,
+        tan_phi: Real,
+        betan: Real,
+        betas: Real,
+        rolling: Option<RollingParams>,
+    ) -> Self {
+        ContactPhys {
+            kn,
+            ks,
+            tan_phi,
+            betan,
+            betas,
+            rolling,
+            normal_force: D::V::zero(),
+            shear_force: D::V::zero(),
+            normal_viscous: D::V::zero(),
+            shear_viscous: D::V::zero(),
+            moment_bending: D::A::zero(),
+            moment_twist: D::A::zero(),
+            sliding: false,
+        }
+    }
+}
+
+/// A pair of bodies whose enlarged boxes overlap; real when `geom` and `phys` are set.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Interaction<D: Dim> {
+    /// First body (the wall for wall–particle pairs).
+    pub id1: u32,
+    /// Second body.
+    pub id2: u32,
+    /// Geometry, while touching.
+    pub geom: Option<ContactGeom<D>>,
+    /// Physics, while touching.
+    pub phys: Option<ContactPhys<D>>,
+    /// Iteration at which the contact became real (-1: not real).
+    pub iter_made_real: i64,
+    /// Total force on body 2 (body 1 gets the opposite).
+    pub force: D::V,
+    /// Torque on body 1.
+    pub torque1: D::A,
+    /// Torque on body 2.
+    pub torque2: D::A,
+}
+
+impl<D: Dim> Interaction<D> {
+    /// A potential interaction.
+    pub fn new(id1: u32, id2: u32) -> Self {
+        Interaction {
+            id1,
+            id2,
+            geom: None,
+            phys: None,
+            iter_made_real: -1,
+            force: D::V::zero(),
+            torque1: D::A::zero(),
+            torque2: D::A::zero(),
+        }
+    }
+    /// Touching (geometry and physics present)?
+    pub fn is_real(&self) -> bool {
+        self.geom.is_some() && self.phys.is_some()
+    }
+    /// Forget the contact (it stays a potential interaction).
+    pub fn reset(&mut self) {
+        self.geom = None;
+        self.phys = None;
+        self.iter_made_real = -1;
+        self.force = D::V::zero();
+        self.torque1 = D::A::zero();
+        self.torque2 = D::A::zero();
+    }
+}
+
+/// Key of a pair: the two ids in increasing order.
+#[inline]
+pub fn pair_key(a: u32, b: u32) -> (u32, u32) {
+    if a < b {
+        (a, b)
+    } else {
+        (b, a)
+    }
+}
+
+/// The interaction container: a dense vector, a pair index, and a per-body adjacency (CSR)
+/// used for the deterministic force assembly.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Interactions<D: Dim> {
+    /// The interactions, in a deterministic order.
+    pub list: Vec<Interaction<D>>,
+    index: FxHashMap<(u32, u32), u32>,
+    #[serde(skip)]
+    adj_start: Vec<u32>,
+    #[serde(skip)]
+    adj: Vec<u32>,
+    #[serde(skip)]
+    adj_dirty: bool,
+    #[serde(skip)]
+    adj_nbodies: usize,
+}
+
+impl<D: Dim> Default for Interactions<D> {
+    fn default() -> Self {
+        Interactions {
+            list: vec![],
+            index: FxHashMap::default(),
+            adj_start: vec![],
+            adj: vec![],
+            adj_dirty: true,
+            adj_nbodies: 0,
+        }
+    }
+}
+
+impl<D: Dim> Interactions<D> {
+    /// Number of interactions (potential and real).
+    pub fn len(&self) -> usize {
+        self.list.len()
+    }
+    /// No interaction at all?
+    pub fn is_empty(&self) -> bool {
+        self.list.is_empty()
+    }
+    /// Number of real contacts.
+    pub fn count_real(&self) -> usize {
+        self.list.iter().filter(|i| i.is_real()).count()
+    }
+    /// Position of the pair in `list`.
+    pub fn find(&self, a: u32, b: u32) -> Option<usize> {
+        self.index.get(&pair_key(a, b)).map(|&i| i as usize)
+    }
+    /// The interaction of a pair.
+    pub fn get(&self, a: u32, b: u32) -> Option<&Interaction<D>> {
+        self.find(a, b).map(|i| &self.list[i])
+    }
+    /// Mutable interaction of a pair.
+    pub fn get_mut(&mut self, a: u32, b: u32) -> Option<&mut Interaction<D>> {
+        self.find(a, b).map(move |i| &mut self.list[i])
+    }
+    /// Add a potential interaction (id1, id2 in functor order) unless the pair exists.
+    pub fn insert(&mut self, id1: u32, id2: u32) -> bool {
+        let k = pair_key(id1, id2);
+        if self.index.contains_key(&k) {
+            return false;
+        }
+        self.index.insert(k, self.list.len() as u32);
+        self.list.push(Interaction::new(id1, id2));
+        self.adj_dirty = true;
+        true
+    }
+    /// Remove the interaction of a pair (if any).
+    pub fn erase(&mut self, a: u32, b: u32) -> bool {
+        let Some(i) = self.index.remove(&pair_key(a, b)) else {
+            return false;
+        };
+        let i = i as usize;
+        self.list.swap_remove(i);
+        if i < self.list.len() {
+            let moved = &self.list[i];
+            self.index.insert(pair_key(moved.id1, moved.id2), i as u32);
+        }
+        self.adj_dirty = true;
+        true
+    }
+    /// Remove everything.
+    pub fn clear(&mut self) {
+        self.list.clear();
+        self.index.clear();
+        self.adj_dirty = true;
+    }
+    /// Remove every interaction touching body `id`.
+    pub fn erase_body(&mut self, id: u32) {
+        let pairs: Vec<(u32, u32)> = self
+            .list
+            .iter()
+            .filter(|i| i.id1 == id || i.id2 == id)
+            .map(|i| (i.id1, i.id2))
+            .collect();
+        for (a, b) in pairs {
+            self.erase(a, b);
+        }
+    }
+    /// Rebuild the pair index after deserialisation.
+    pub fn rebuild_index(&mut self) {
+        self.index = self
+            .list
+            .iter()
+            .enumerate()
+            .map(|(k, i)| (pair_key(i.id1, i.id2), k as u32))
+            .collect();
+        self.adj_dirty = true;
+    }
+
+    /// Per-body adjacency: for body `b`, entries `adj[adj_start[b]..adj_start[b+1]]`, each
+    /// `2·k + side` with k the interaction index and side 0 (body is id1) or 1 (id2), in
+    /// increasing k — a fixed summation order whatever the number of threads.
+    pub fn adjacency(&mut self, nbodies: usize) -> (&[u32], &[u32], &[Interaction<D>]) {
+        if self.adj_dirty || self.adj_nbodies != nbodies || self.adj_start.len() != nbodies + 1 {
+            let mut count = vec![0u32; nbodies + 1];
+            for i in &self.list {
+                count[i.id1 as usize + 1] += 1;
+                count[i.id2 as usize + 1] += 1;
+            }
+            for b in 0..nbodies {
+                count[b + 1] += count[b];
+            }
+            let mut fill = count.clone();
+            let mut adj = vec![0u32; 2 * self.list.len()];
+            for (k, i) in self.list.iter().enumerate() {
+                let a = i.id1 as usize;
+                adj[fill[a] as usize] = 2 * k as u32;
+                fill[a] += 1;
+                let b = i.id2 as usize;
+                adj[fill[b] as usize] = 2 * k as u32 + 1;
+                fill[b] += 1;
+            }
+            self.adj_start = count;
+            self.adj = adj;
+            self.adj_dirty = false;
+            self.adj_nbodies = nbodies;
+        }
+        (&self.adj_start, &self.adj, &self.list)
+    }
+}

@@ -1,0 +1,111 @@
+//! The linear contact law with Coulomb friction, viscous damping and rolling resistance.
+//!
+//! - Normal force, Eq. (3a): Fn = kn·d along the normal, plus the normal viscous force of
+//!   Eq. (2b) −cn·vn with cn = 2βn√(m̄ kn); the total normal force is never tensile.
+//! - Shear force, Eq. (3b): Ft = rot(F't) − ks·Δu, F't carried into the new tangent plane;
+//!   Coulomb cap |Ft| ≤ μ·kn·d; the viscous shear force −cs·vt (cs = 2βs√(m̄ ks)) is added
+//!   only while the contact sticks.
+//! - Rolling and twisting moments, Eq. (5): incremental elastic moments from the relative
+//!   rotation, capped by 0.25ξβ·fn·r and 0.65βμ·fn·r.
+
+use crate::interaction::{ContactGeom, ContactPhys};
+use crate::math::{Dim, Linear, Real};
+
+/// Forces and torques produced by the law on a contact.
+#[derive(Clone, Copy, Debug)]
+pub struct LawOutput<D: Dim> {
+    /// Total force on body 2 (body 1 gets the opposite).
+    pub force: D::V,
+    /// Torque on body 1 about its mass centre.
+    pub torque1: D::A,
+    /// Torque on body 2 about its mass centre.
+    pub torque2: D::A,
+}
+
+/// Apply the law to a touching pair. `pos1`, `pos2` are the mass centres, `m_eff` the
+/// equivalent mass m1 m2/(m1+m2) (the dynamic body's mass against a fixed one).
+pub fn apply<D: Dim>(
+    g: &ContactGeom<D>,
+    p: &mut ContactPhys<D>,
+    pos1: &D::V,
+    pos2: &D::V,
+    m_eff: Real,
+    rolling: bool,
+) -> LawOutput<D> {
+    let n = g.normal;
+    // Normal: elastic + viscous, never tensile.
+    let fn_el = p.kn * g.depth;
+    let vn = g.rel_vel.dot(&n);
+    let cn = if p.betan > 0.0 {
+        2.0 * p.betan * (m_eff * p.kn).sqrt()
+    } else {
+        0.0
+    };
+    let mut fn_visc = -cn * vn;
+    if fn_el + fn_visc < 0.0 {
+        fn_visc = -fn_el;
+    }
+    p.normal_force = n * fn_el;
+    p.normal_viscous = n * fn_visc;
+
+    // Shear: rotate the previous elastic shear force, add the increment, cap.
+    let mut fs = D::rotate_tangential(&p.shear_force, &g.prev_normal, &n, g.twist_angle)
+        - g.shear_inc * p.ks;
+    let max_fs = p.tan_phi * fn_el;
+    let fs2 = fs.norm2();
+    p.sliding = fs2 > max_fs * max_fs;
+    if p.sliding {
+        fs = if fs2 > 0.0 {
+            fs * (max_fs / fs2.sqrt())
+        } else {
+            fs
+        };
+        p.shear_viscous = D::V::zero();
+    } else if p.betas > 0.0 {
+        let vt = g.rel_vel - n * vn;
+        let cs = 2.0 * p.betas * (m_eff * p.ks).sqrt();
+        p.shear_viscous = vt * (-cs);
+    } else {
+        p.shear_viscous = D::V::zero();
+    }
+    p.shear_force = fs;
+    let force = n * (fn_el + fn_visc) + fs + p.shear_viscous;
+    let c = g.contact_point;
+    let mut torque1 = D::cross(&(c - *pos1), &(-force));
+    let mut torque2 = D::cross(&(c - *pos2), &force);
+
+    // Rolling and twisting resistance, Eq. (5).
+    if rolling {
+        if let Some(rp) = &p.rolling {
+            let fn_abs = fn_el;
+            let dtw = D::ang_along(&g.rel_rot, &n);
+            let droll = g.rel_rot - dtw;
+            let mut mr = D::rotate_ang_frame(&p.moment_bending, &g.prev_normal, &n) - droll * rp.kr;
+            // Keep only the part normal to n (round-off of the frame rotation).
+            mr = mr - D::ang_along(&mr, &n);
+            if let Some(cap) = rp.roll_cap {
+                let lim = cap * fn_abs;
+                let m = mr.norm();
+                if m > lim {
+                    mr = mr * (lim / m);
+                }
+            }
+            let mut mt = D::ang_along(&p.moment_twist, &n) - dtw * rp.ktw;
+            let lim_t = rp.twist_cap * fn_abs;
+            let m = mt.norm();
+            if m > lim_t {
+                mt = mt * (lim_t / m);
+            }
+            p.moment_bending = mr;
+            p.moment_twist = mt;
+            let mtot = mr + mt;
+            torque2 += mtot;
+            torque1 -= mtot;
+        }
+    }
+    LawOutput {
+        force,
+        torque1,
+        torque2,
+    }
+}

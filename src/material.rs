@@ -1,0 +1,166 @@
+//! Materials: the per-body parameters from which contact physics is derived.
+
+use crate::error::{check_nonneg, check_positive, SimError};
+use crate::math::Real;
+use serde::{Deserialize, Serialize};
+
+/// Elastic–frictional material (YADE/SudoDEM `FrictMat`): stiffness from the Young's
+/// modulus and the contact radii, `ks/kn` from `poisson`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FrictMat {
+    /// Young's modulus [Pa]; with `Ip2_FrictMat_FrictMat_FrictPhys`, kn = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2).
+    pub young: Real,
+    /// Ratio ks/kn (YADE's "poisson").
+    pub poisson: Real,
+    /// Friction angle φ [rad]; μ = tan φ.
+    pub friction_angle: Real,
+    /// Density [kg/m³].
+    pub density: Real,
+    /// Normal viscous damping ratio βn of Eq. (2b) (an extra of sudodem; 0 = off).
+    pub betan: Real,
+    /// Tangential viscous damping ratio βs of Eq. (2b) (0 = off).
+    pub betas: Real,
+}
+
+impl Default for FrictMat {
+    fn default() -> Self {
+        FrictMat {
+            young: 1e9,
+            poisson: 0.25,
+            friction_angle: 0.5,
+            density: 1000.0,
+            betan: 0.0,
+            betas: 0.0,
+        }
+    }
+}
+
+/// Material with explicit stiffnesses and rolling/twisting resistance (`RolFrictMat`).
+///
+/// Mapping to Eq. (5) of the paper (β: shape parameter, ξ: asperity-crushing parameter):
+/// - `alphaKr` = β of the rolling stiffness: kr = 0.25 β² kn r1 r2;
+/// - `alphaKtw` = β of the twisting stiffness: ktw = 0.5 β² kt r1 r2;
+/// - `etaRoll` = ξ: |Mr| ≤ 0.25 ξ β fn r (negative: no cap, purely elastic rolling);
+/// - `etaTwist` < 0: |Mt| ≤ 0.65 β μ fn r as Eq. (5b); ≥ 0: |Mt| ≤ etaTwist · fn · r.
+///
+/// r1, r2 are the radii of the two bodies (a wall takes the particle's radius), r the smaller.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RolFrictMat {
+    /// The FrictMat part (young, poisson, friction angle, density, viscous ratios).
+    pub frict: FrictMat,
+    /// Normal stiffness Kn [N/m].
+    pub kn: Real,
+    /// Tangential stiffness Ks [N/m].
+    pub ks: Real,
+    /// β of the rolling stiffness (Eq. 5a).
+    pub alpha_kr: Real,
+    /// β of the twisting stiffness (Eq. 5b).
+    pub alpha_ktw: Real,
+    /// ξ of the rolling cap (Eq. 5a); negative: uncapped.
+    pub eta_roll: Real,
+    /// Twisting cap factor; negative: Eq. (5b)'s 0.65 β μ.
+    pub eta_twist: Real,
+}
+
+impl Default for RolFrictMat {
+    fn default() -> Self {
+        RolFrictMat {
+            frict: FrictMat::default(),
+            kn: 1e7,
+            ks: 1e7,
+            alpha_kr: 2.0,
+            alpha_ktw: 2.0,
+            eta_roll: -1.0,
+            eta_twist: -1.0,
+        }
+    }
+}
+
+/// A material of the scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Material {
+    /// `FrictMat`.
+    Frict(FrictMat),
+    /// `RolFrictMat`.
+    RolFrict(RolFrictMat),
+}
+
+/// Material kind tag used by the physics dispatch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum MaterialKind {
+    /// `FrictMat`.
+    Frict,
+    /// `RolFrictMat`.
+    RolFrict,
+}
+
+impl MaterialKind {
+    /// SudoDEM class name.
+    pub fn name(self) -> &'static str {
+        match self {
+            MaterialKind::Frict => "FrictMat",
+            MaterialKind::RolFrict => "RolFrictMat",
+        }
+    }
+}
+
+impl Material {
+    /// The kind tag.
+    pub fn kind(&self) -> MaterialKind {
+        match self {
+            Material::Frict(_) => MaterialKind::Frict,
+            Material::RolFrict(_) => MaterialKind::RolFrict,
+        }
+    }
+    /// The FrictMat part every material here has.
+    pub fn frict(&self) -> &FrictMat {
+        match self {
+            Material::Frict(f) => f,
+            Material::RolFrict(r) => &r.frict,
+        }
+    }
+    /// Mutable FrictMat part.
+    pub fn frict_mut(&mut self) -> &mut FrictMat {
+        match self {
+            Material::Frict(f) => f,
+            Material::RolFrict(r) => &mut r.frict,
+        }
+    }
+    /// Density [kg/m³].
+    pub fn density(&self) -> Real {
+        self.frict().density
+    }
+    /// Check every parameter's range.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let f = self.frict();
+        check_positive("density", f.density)?;
+        check_nonneg("young", f.young)?;
+        check_nonneg("poisson", f.poisson)?;
+        if !(f.friction_angle.is_finite()
+            && (0.0..std::f64::consts::FRAC_PI_2).contains(&f.friction_angle))
+        {
+            return Err(SimError::range(
+                "frictionAngle",
+                f.friction_angle,
+                "must be in [0, pi/2) rad",
+            ));
+        }
+        for (n, b) in [("betan", f.betan), ("betas", f.betas)] {
+            if !(b.is_finite() && (0.0..1.0).contains(&b)) {
+                return Err(SimError::range(n, b, "must be in [0, 1) (damping ratio)"));
+            }
+        }
+        if let Material::RolFrict(r) = self {
+            check_nonneg("Kn", r.kn)?;
+            check_nonneg("Ks", r.ks)?;
+            check_nonneg("alphaKr", r.alpha_kr)?;
+            check_nonneg("alphaKtw", r.alpha_ktw)?;
+            for (n, e) in [("etaRoll", r.eta_roll), ("etaTwist", r.eta_twist)] {
+                if !e.is_finite() {
+                    return Err(SimError::range(n, e, "must be finite (negative = default)"));
+                }
+            }
+        }
+        Ok(())
+    }
+}

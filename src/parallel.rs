@@ -1,0 +1,76 @@
+//! Thread pool and small parallel helpers. Work below a threshold runs serially (rayon's
+//! overhead would dominate a tiny scene); results never depend on the number of threads
+//! because every parallel loop writes only its own item.
+
+use rayon::prelude::*;
+use std::sync::{Arc, OnceLock, RwLock};
+
+static POOL: OnceLock<RwLock<Arc<rayon::ThreadPool>>> = OnceLock::new();
+
+fn pool_lock() -> &'static RwLock<Arc<rayon::ThreadPool>> {
+    POOL.get_or_init(|| {
+        let n = std::env::var("SUDODEM_THREADS")
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or_else(|| {
+                std::thread::available_parallelism()
+                    .map(|n| n.get())
+                    .unwrap_or(1)
+            });
+        RwLock::new(Arc::new(build(n)))
+    })
+}
+
+fn build(n: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .thread_name(|i| format!("sudodem-{i}"))
+        .build()
+        .expect("cannot start worker threads")
+}
+
+/// Use `n` worker threads (≥ 1) from now on.
+pub fn set_num_threads(n: usize) {
+    let n = n.max(1);
+    *pool_lock().write().unwrap() = Arc::new(build(n));
+}
+
+/// Number of worker threads in use.
+pub fn num_threads() -> usize {
+    pool_lock().read().unwrap().current_num_threads()
+}
+
+/// Run `f` inside the engine's thread pool.
+pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    let pool = pool_lock().read().unwrap().clone();
+    pool.install(f)
+}
+
+/// Parallel `for_each` over a mutable slice with index, serial below `threshold` items.
+#[inline]
+pub fn for_each_mut<T: Send>(
+    items: &mut [T],
+    threshold: usize,
+    f: impl Fn(usize, &mut T) + Sync + Send,
+) {
+    if items.len() < threshold || rayon::current_num_threads() == 1 {
+        items.iter_mut().enumerate().for_each(|(i, x)| f(i, x));
+    } else {
+        items
+            .par_iter_mut()
+            .with_min_len(64)
+            .enumerate()
+            .for_each(|(i, x)| f(i, x));
+    }
+}
+
+/// Parallel `any` over `0..n`, serial below `threshold`.
+#[inline]
+pub fn any(n: usize, threshold: usize, f: impl Fn(usize) -> bool + Sync + Send) -> bool {
+    if n < threshold || rayon::current_num_threads() == 1 {
+        (0..n).any(f)
+    } else {
+        (0..n).into_par_iter().with_min_len(256).any(f)
+    }
+}

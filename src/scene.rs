@@ -1,0 +1,376 @@
+//! The scene: bodies, interactions, materials, engines, forces, time.
+
+use crate::body::Body;
+use crate::engine::{Engine, EngineSlot};
+use crate::error::SimError;
+use crate::interaction::Interactions;
+use crate::material::Material;
+use crate::math::{Dim, Linear, Real};
+use crate::parallel;
+use crate::shape::ShapeSet;
+use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+/// Per-body force and torque accumulators (SudoDEM's `O.forces`).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Forces<D: Dim> {
+    /// Force and torque of the current step, per body.
+    pub fb: Vec<(D::V, D::A)>,
+    /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
+    pub perm: Vec<(D::V, D::A)>,
+    any_perm: bool,
+}
+
+impl<D: Dim> Default for Forces<D> {
+    fn default() -> Self {
+        Forces {
+            fb: vec![],
+            perm: vec![],
+            any_perm: false,
+        }
+    }
+}
+
+impl<D: Dim> Forces<D> {
+    /// Make room for `n` bodies.
+    pub fn resize(&mut self, n: usize) {
+        self.fb.resize(n, (D::V::zero(), D::A::zero()));
+        self.perm.resize(n, (D::V::zero(), D::A::zero()));
+    }
+    /// Zero the forces, then add the permanent ones.
+    pub fn reset(&mut self) {
+        if self.any_perm {
+            self.fb.copy_from_slice(&self.perm);
+        } else {
+            self.fb.fill((D::V::zero(), D::A::zero()));
+        }
+    }
+    /// Add a force to body `id` (this step, or every step if `permanent`).
+    pub fn add_force(&mut self, id: usize, f: D::V, permanent: bool) {
+        if permanent {
+            self.perm[id].0 += f;
+            self.any_perm = true;
+        } else {
+            self.fb[id].0 += f;
+        }
+    }
+    /// Add a torque to body `id`.
+    pub fn add_torque(&mut self, id: usize, t: D::A, permanent: bool) {
+        if permanent {
+            self.perm[id].1 += t;
+            self.any_perm = true;
+        } else {
+            self.fb[id].1 += t;
+        }
+    }
+}
+
+/// What [`Scene::advance`] stopped at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Yield {
+    /// The requested number of steps is done (or a stop was requested / `stop_at_iter` reached).
+    Done,
+    /// An external engine (index in the engine list) is due; call `advance` again afterwards.
+    External(usize),
+    /// The time slice elapsed (lets a driver release locks); call `advance` again.
+    Slice,
+}
+
+/// A simulation scene of dimension `D`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Scene<D: Dim> {
+    /// Bodies (index = id).
+    pub bodies: Vec<Body<D>>,
+    /// Interactions.
+    pub interactions: Interactions<D>,
+    /// Materials.
+    pub materials: Vec<Material>,
+    /// Labels of the materials (parallel to `materials`).
+    pub material_labels: Vec<String>,
+    /// Engine list.
+    pub engines: Vec<EngineSlot>,
+    /// Force accumulators.
+    pub forces: Forces<D>,
+    /// Time step.
+    pub dt: Real,
+    /// Simulated time.
+    pub time: Real,
+    /// Iteration count.
+    pub iter: u64,
+    /// Stop when reaching this iteration (0: off).
+    pub stop_at_iter: u64,
+    /// Bumped whenever bodies are added, removed or change how they are bounded.
+    pub bodies_version: u64,
+    /// Index of the next engine to run within the current step.
+    pub engine_cursor: usize,
+    #[serde(skip, default = "Instant::now")]
+    clock: Instant,
+}
+
+impl<D: Dim> Default for Scene<D> {
+    fn default() -> Self {
+        Scene {
+            bodies: vec![],
+            interactions: Interactions::default(),
+            materials: vec![],
+            material_labels: vec![],
+            engines: vec![],
+            forces: Forces::default(),
+            dt: 1e-8,
+            time: 0.0,
+            iter: 0,
+            stop_at_iter: 0,
+            bodies_version: 0,
+            engine_cursor: 0,
+            clock: Instant::now(),
+        }
+    }
+}
+
+impl<D: Dim> Scene<D> {
+    /// An empty scene.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Add a material; returns its id.
+    pub fn add_material(&mut self, m: Material) -> Result<usize, SimError> {
+        self.add_material_labeled(m, String::new())
+    }
+
+    /// Add a material with a label; returns its id.
+    pub fn add_material_labeled(&mut self, m: Material, label: String) -> Result<usize, SimError> {
+        m.validate()?;
+        self.materials.push(m);
+        self.material_labels.push(label);
+        Ok(self.materials.len() - 1)
+    }
+
+    /// Check a body before adding it.
+    pub fn validate_body(&self, b: &Body<D>) -> Result<(), SimError> {
+        let st = &b.state;
+        if !(st.pos.is_finite() && st.vel.is_finite() && st.ang_vel.is_finite()) {
+            return Err(SimError::range(
+                "state",
+                "NaN/inf",
+                "position, velocity and angular velocity must be finite",
+            ));
+        }
+        if b.material >= self.materials.len() {
+            return Err(SimError::range(
+                "material",
+                b.material,
+                &format!(
+                    "must be the id of a material in O.materials (0..{})",
+                    self.materials.len() as i64 - 1
+                ),
+            ));
+        }
+        if b.dynamic {
+            if !(st.mass.is_finite() && st.mass > 0.0) {
+                return Err(SimError::range(
+                    "mass",
+                    st.mass,
+                    "a dynamic body needs a finite mass > 0",
+                ));
+            }
+            for k in 0..<D::A as Linear>::LEN {
+                let i = st.inertia.get(k);
+                if !(i.is_finite() && i > 0.0) {
+                    return Err(SimError::range(
+                        "inertia",
+                        i,
+                        "a dynamic body needs finite principal inertia > 0",
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Add a body; returns its id.
+    pub fn add_body(&mut self, mut b: Body<D>) -> Result<usize, SimError> {
+        self.validate_body(&b)?;
+        b.id = self.bodies.len();
+        self.bodies.push(b);
+        self.forces.resize(self.bodies.len());
+        self.bodies_version += 1;
+        Ok(self.bodies.len() - 1)
+    }
+
+    /// Tell the engines that bodies changed in a way they must notice (shape, mask, bounded).
+    pub fn bodies_changed(&mut self) {
+        self.bodies_version += 1;
+    }
+
+    /// Append an engine.
+    pub fn add_engine(&mut self, e: Engine) {
+        self.engines.push(EngineSlot::new(e));
+    }
+
+    /// Wall-clock seconds since the scene was created or loaded.
+    pub fn real_time(&self) -> Real {
+        self.clock.elapsed().as_secs_f64()
+    }
+
+    /// Check what must hold before stepping.
+    fn validate_run(&self) -> Result<(), SimError> {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(SimError::range(
+                "O.dt",
+                self.dt,
+                "must be a finite number > 0",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Run one whole time step (external engines are skipped). Rust users' main entry.
+    pub fn step(&mut self) -> Result<(), SimError> {
+        let target = self.iter + 1;
+        loop {
+            match self.advance(Some(target), &AtomicBool::new(false), None)? {
+                Yield::Done => return Ok(()),
+                Yield::External(_) | Yield::Slice => continue,
+            }
+        }
+    }
+
+    /// Run `n` steps, calling `on_external(scene, engine_index)` whenever an external engine is due.
+    pub fn run_with(
+        &mut self,
+        n: u64,
+        mut on_external: impl FnMut(&mut Self, usize) -> Result<(), SimError>,
+    ) -> Result<(), SimError> {
+        let target = self.iter + n;
+        let stop = AtomicBool::new(false);
+        loop {
+            match self.advance(Some(target), &stop, None)? {
+                Yield::Done => return Ok(()),
+                Yield::External(i) => on_external(self, i)?,
+                Yield::Slice => {}
+            }
+        }
+    }
+
+    /// Run `n` steps (external engines are skipped).
+    pub fn run(&mut self, n: u64) -> Result<(), SimError> {
+        self.run_with(n, |_, _| Ok(()))
+    }
+
+    /// Advance until iteration `target` (None: unbounded), a stop request, `stop_at_iter`, an
+    /// external engine being due, or the optional wall-clock `slice` elapsing. Resumable: a
+    /// step interrupted by an external engine continues where it stopped.
+    pub fn advance(
+        &mut self,
+        target: Option<u64>,
+        stop: &AtomicBool,
+        slice: Option<Duration>,
+    ) -> Result<Yield, SimError> {
+        self.validate_run()?;
+        let t0 = Instant::now();
+        let mut engines = std::mem::take(&mut self.engines);
+        let r = parallel::install(|| self.advance_inner(&mut engines, target, stop, slice, t0));
+        self.engines = engines;
+        r
+    }
+
+    fn advance_inner(
+        &mut self,
+        engines: &mut [EngineSlot],
+        target: Option<u64>,
+        stop: &AtomicBool,
+        slice: Option<Duration>,
+        t0: Instant,
+    ) -> Result<Yield, SimError> {
+        loop {
+            if self.engine_cursor == 0 {
+                if target.is_some_and(|t| self.iter >= t)
+                    || stop.load(Ordering::Relaxed)
+                    || (self.stop_at_iter > 0 && self.iter >= self.stop_at_iter)
+                {
+                    return Ok(Yield::Done);
+                }
+                if slice.is_some_and(|s| t0.elapsed() >= s) {
+                    return Ok(Yield::Slice);
+                }
+            }
+            while self.engine_cursor < engines.len() {
+                let k = self.engine_cursor;
+                self.engine_cursor += 1;
+                let slot = &mut engines[k];
+                if slot.dead {
+                    continue;
+                }
+                match &mut slot.engine {
+                    Engine::ForceResetter => {
+                        self.forces.resize(self.bodies.len());
+                        self.forces.reset();
+                    }
+                    Engine::Collider(c) => {
+                        c.run(&self.bodies, &mut self.interactions, self.bodies_version)?
+                    }
+                    Engine::InteractionLoop(l) => l.run(self)?,
+                    Engine::Newton(n) => n.run(self)?,
+                    Engine::External { schedule, .. } => {
+                        let real = self.clock.elapsed().as_secs_f64();
+                        if schedule.due(self.iter, self.time, real) {
+                            slot.exec_count += 1;
+                            return Ok(Yield::External(k));
+                        }
+                        continue;
+                    }
+                }
+                slot.exec_count += 1;
+            }
+            self.engine_cursor = 0;
+            self.iter += 1;
+            self.time += self.dt;
+        }
+    }
+
+    /// Kinetic energy Σ ½mv² + ½ω·Iω of the dynamic bodies.
+    pub fn kinetic_energy(&self) -> Real {
+        self.bodies
+            .iter()
+            .filter(|b| b.dynamic)
+            .map(|b| 0.5 * b.state.mass * b.state.vel.norm2() + b.state.rot_kinetic_energy())
+            .sum()
+    }
+
+    /// Unbalanced force: mean resultant force on dynamic bodies (contacts + applied + gravity
+    /// `g`) over the mean contact force magnitude. NaN when there is no contact.
+    pub fn unbalanced_force(&self, g: &D::V) -> Real {
+        let mut sum_f = 0.0;
+        let mut nb = 0usize;
+        for b in self.bodies.iter().filter(|b| b.dynamic) {
+            let f = self
+                .forces
+                .fb
+                .get(b.id)
+                .map(|x| x.0)
+                .unwrap_or(D::V::zero())
+                + *g * b.state.mass;
+            sum_f += f.norm();
+            nb += 1;
+        }
+        let mut sum_c = 0.0;
+        let mut nc = 0usize;
+        for i in self.interactions.list.iter().filter(|i| i.is_real()) {
+            sum_c += i.force.norm();
+            nc += 1;
+        }
+        if nb == 0 || nc == 0 || sum_c == 0.0 {
+            return Real::NAN;
+        }
+        (sum_f / nb as Real) / (sum_c / nc as Real)
+    }
+
+    /// Bodies with a shape of finite extent (for statistics).
+    pub fn finite_bodies(&self) -> impl Iterator<Item = &Body<D>> {
+        self.bodies.iter().filter(|b| b.shape.radius().is_some())
+    }
+}

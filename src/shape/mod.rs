@@ -1,0 +1,138 @@
+//! Particle shapes. One file per shape; this module holds the per-dimension shape enums
+//! ([`Shape3`], [`Shape2`]), the [`ShapeKind`] tag used by the functor dispatch, and the
+//! [`ShapeSet`] trait the generic engine uses.
+
+mod sphere;
+mod wall;
+
+pub use sphere::Sphere;
+pub use wall::Wall;
+
+use crate::collider::Aabb;
+use crate::math::{Dim, Real, D2, D3};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use std::fmt::Debug;
+
+/// The kind of a shape, as the functors name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum ShapeKind {
+    /// A sphere (3D).
+    Sphere,
+    /// A disk (2D).
+    Disk,
+    /// An infinite axis-aligned plane (3D) or line (2D).
+    Wall,
+}
+
+impl ShapeKind {
+    /// SudoDEM's class name of the shape.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShapeKind::Sphere => "Sphere",
+            ShapeKind::Disk => "Disk",
+            ShapeKind::Wall => "Wall",
+        }
+    }
+}
+
+/// What the generic engine needs from the shape enum of a dimension.
+pub trait ShapeSet<D: Dim>:
+    Clone + Debug + Send + Sync + Serialize + DeserializeOwned + 'static
+{
+    /// The shape's kind.
+    fn kind(&self) -> ShapeKind;
+    /// Tight axis-aligned box of the shape placed at `pos` with orientation `ori` (may be
+    /// unbounded along some axes, as for walls).
+    fn aabb(&self, pos: &D::V, ori: &D::R) -> Aabb<D>;
+    /// A characteristic radius (used for the relative Verlet distance and as the equivalent
+    /// radius of the rolling resistance law, Eq. 5); `None` for unbounded shapes.
+    fn radius(&self) -> Option<Real>;
+    /// Shape colour (RGB in 0..1).
+    fn color(&self) -> [Real; 3];
+    /// Set the shape colour.
+    fn set_color(&mut self, c: [Real; 3]);
+}
+
+/// Shapes of the 3D engine.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Shape3 {
+    /// Sphere.
+    Sphere(Sphere),
+    /// Infinite axis-aligned plane.
+    Wall(Wall),
+}
+
+/// Shapes of the 2D engine.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Shape2 {
+    /// Disk (a sphere of the plane).
+    Disk(Sphere),
+    /// Infinite axis-aligned line.
+    Wall(Wall),
+}
+
+impl ShapeSet<D3> for Shape3 {
+    fn kind(&self) -> ShapeKind {
+        match self {
+            Shape3::Sphere(_) => ShapeKind::Sphere,
+            Shape3::Wall(_) => ShapeKind::Wall,
+        }
+    }
+    fn aabb(&self, pos: &<D3 as Dim>::V, _ori: &<D3 as Dim>::R) -> Aabb<D3> {
+        match self {
+            Shape3::Sphere(s) => s.aabb::<D3>(pos),
+            Shape3::Wall(w) => w.aabb::<D3>(pos),
+        }
+    }
+    fn color(&self) -> [Real; 3] {
+        match self {
+            Shape3::Wall(w) => w.color,
+            Shape3::Sphere(s) => s.color,
+        }
+    }
+    fn set_color(&mut self, c: [Real; 3]) {
+        match self {
+            Shape3::Wall(w) => w.color = c,
+            Shape3::Sphere(s) => s.color = c,
+        }
+    }
+    fn radius(&self) -> Option<Real> {
+        match self {
+            Shape3::Wall(_) => None,
+            Shape3::Sphere(s) => Some(s.radius),
+        }
+    }
+}
+
+impl ShapeSet<D2> for Shape2 {
+    fn kind(&self) -> ShapeKind {
+        match self {
+            Shape2::Disk(_) => ShapeKind::Disk,
+            Shape2::Wall(_) => ShapeKind::Wall,
+        }
+    }
+    fn aabb(&self, pos: &<D2 as Dim>::V, _ori: &<D2 as Dim>::R) -> Aabb<D2> {
+        match self {
+            Shape2::Disk(s) => s.aabb::<D2>(pos),
+            Shape2::Wall(w) => w.aabb::<D2>(pos),
+        }
+    }
+    fn color(&self) -> [Real; 3] {
+        match self {
+            Shape2::Wall(w) => w.color,
+            Shape2::Disk(s) => s.color,
+        }
+    }
+    fn set_color(&mut self, c: [Real; 3]) {
+        match self {
+            Shape2::Wall(w) => w.color = c,
+            Shape2::Disk(s) => s.color = c,
+        }
+    }
+    fn radius(&self) -> Option<Real> {
+        match self {
+            Shape2::Wall(_) => None,
+            Shape2::Disk(s) => Some(s.radius),
+        }
+    }
+}

@@ -1,0 +1,54 @@
+//! Sphere (3D) and disk (2D): a ball of radius `radius` centred on the body's position.
+
+use crate::collider::Aabb;
+use crate::error::{check_positive, SimError};
+use crate::math::{Dim, Linear, Real};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// A sphere in 3D, a disk in 2D.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sphere {
+    /// Radius [m].
+    pub radius: Real,
+    /// Display colour.
+    pub color: [Real; 3],
+}
+
+impl Sphere {
+    /// A ball of the given radius (must be > 0).
+    pub fn new(radius: Real) -> Result<Self, SimError> {
+        check_positive("radius", radius)?;
+        Ok(Sphere {
+            radius,
+            color: [0.8, 0.8, 0.8],
+        })
+    }
+    /// Tight bounding box at `pos`.
+    pub fn aabb<D: Dim>(&self, pos: &D::V) -> Aabb<D> {
+        let mut r = D::V::zero();
+        for i in 0..D::N {
+            r.set(i, self.radius);
+        }
+        Aabb {
+            min: *pos - r,
+            max: *pos + r,
+        }
+    }
+    /// Volume of the sphere (3D).
+    pub fn volume(&self) -> Real {
+        4.0 / 3.0 * PI * self.radius.powi(3)
+    }
+    /// Area of the disk (2D).
+    pub fn area(&self) -> Real {
+        PI * self.radius * self.radius
+    }
+    /// Principal moment of inertia of a solid sphere of mass `m`: 2/5 m r².
+    pub fn sphere_inertia(&self, m: Real) -> Real {
+        0.4 * m * self.radius * self.radius
+    }
+    /// Moment of inertia of a solid disk of mass `m` about its axis: 1/2 m r².
+    pub fn disk_inertia(&self, m: Real) -> Real {
+        0.5 * m * self.radius * self.radius
+    }
+}
