@@ -1,0 +1,57 @@
+"""Helpers shared by the 3D and 2D ``utils`` modules."""
+import random as _random
+
+from ._core import Material, FrictMat
+
+
+def defaultMaterial():
+    """SudoDEM's default material: ``FrictMat(density=1e3, young=1e7, poisson=.3, frictionAngle=.5)``."""
+    return FrictMat(density=1e3, young=1e7, poisson=0.3, frictionAngle=0.5, label="defaultMat")
+
+
+def resolve_material(O, material):
+    """A ``material=`` argument as SudoDEM takes it: a Material, an id in ``O.materials``
+    (-1: the last one, the default material if there is none), a label, or a callable."""
+    if isinstance(material, Material):
+        return material
+    if callable(material):
+        m = material()
+        if not isinstance(material, Material) and not isinstance(m, Material):
+            raise TypeError("material: the callable must return a Material")
+        return m
+    if isinstance(material, str):
+        return O.materials[material]
+    if isinstance(material, int):
+        if len(O.materials) == 0:
+            if material != -1:
+                raise ValueError(f"material = {material} is out of range: O.materials is empty (use -1 for the default material)")
+            O.materials.append(defaultMaterial())
+        n = len(O.materials)
+        if not -n <= material < n:
+            raise ValueError(f"material = {material} is out of range: must be in [-{n}, {n - 1}] (ids of O.materials)")
+        return O.materials[material]
+    raise TypeError(f"material must be a Material, an int id, a label or a callable, got {type(material).__name__}")
+
+
+def randomColor():
+    """A random RGB colour."""
+    return (_random.random(), _random.random(), _random.random())
+
+
+def PWaveTimeStep(O):
+    """Critical time step estimate min(r·sqrt(ρ/E)) over ball-shaped bodies whose material has a
+    Young's modulus (FrictMat-like); for stiffness-based materials (Kn) uses sqrt(m/Kn)."""
+    best = float("inf")
+    for b in O.bodies:
+        if not b.dynamic:
+            continue
+        r = getattr(b.shape, "radius", None)
+        m = b.material
+        if r is None or m is None:
+            continue
+        try:
+            kn = m.Kn
+            best = min(best, (b.state.mass / kn) ** 0.5)
+        except AttributeError:
+            best = min(best, r * (m.density / m.young) ** 0.5)
+    return best

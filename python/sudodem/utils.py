@@ -1,0 +1,63 @@
+"""Auxiliary functions of the 3D namespace (SudoDEM's ``sudodem.utils``): body constructors and
+global measures of the scene."""
+from . import _core
+from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them through utils)
+from ._common import defaultMaterial, randomColor, resolve_material
+
+__all__ = ["sphere", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
+           "aabbExtrema"]
+
+
+def _O():
+    from . import O
+    return O
+
+
+def sphere(center, radius, dynamic=None, fixed=False, wire=False, color=None, highlight=False, material=-1, mask=1):
+    """A sphere body at ``center`` (mass centre) of ``radius``; mass = density·volume of ``material``.
+
+    ``fixed=True`` (or ``dynamic=False``) makes it non-dynamic. Returns a Body to append to ``O.bodies``.
+    """
+    mat = resolve_material(_O(), material)
+    return _core._sphere(center, radius, mat, dynamic, fixed, mask, color)
+
+
+def wall(position, axis, sense=0, color=None, material=-1, mask=1):
+    """An infinite axis-aligned plane ``x[axis] = position`` (always fixed). ``sense`` is the
+    interacting side: +1 positive, -1 negative, 0 both. ``position`` may be a number or a point."""
+    mat = resolve_material(_O(), material)
+    return _core._wall(position, axis, sense, mat, 3, mask, color)
+
+
+def unbalancedForce(useMaxForce=False):
+    """Mean resultant force on dynamic bodies (contacts, applied forces and gravity) divided by
+    the mean contact force (NaN without contacts)."""
+    return _core._unbalanced_force(3)
+
+
+def kineticEnergy(findMaxId=False):
+    """Total kinetic energy (translational + rotational) of the dynamic bodies."""
+    return _core._kinetic_energy(3)
+
+
+def PWaveTimeStep():
+    """Estimate of the critical time step of the scene."""
+    from ._common import PWaveTimeStep as _p
+    return _p(_O())
+
+
+def aabbExtrema(cutoff=0.0, centers=False):
+    """(min corner, max corner) of the bounded finite bodies' boxes."""
+    import numpy as np
+    O = _O()
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
+    for b in O.bodies:
+        r = getattr(b.shape, "radius", None)
+        if r is None:
+            continue
+        p = np.array(b.state.pos)
+        rr = 0.0 if centers else r
+        lo = np.minimum(lo, p - rr)
+        hi = np.maximum(hi, p + rr)
+    return Vector3(lo), Vector3(hi)

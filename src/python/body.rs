@@ -1,0 +1,512 @@
+//! `Body`, `State` and shape objects. A body object either owns its data (made by
+//! `utils.sphere(...)` and not yet appended) or is a view on body `id` of a scene.
+
+use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
+use crate::body::{Body, State};
+use crate::math::{Dim, Linear, D2, D3};
+use crate::shape::{Shape2, Shape3, ShapeSet};
+use pyo3::exceptions::{PyIndexError, PyValueError};
+use pyo3::prelude::*;
+use std::sync::{Arc, Mutex};
+
+/// Where a body's data lives.
+pub enum BodyInner {
+    /// A 3D body not yet in a scene, with the material object it was made with.
+    Own3(Body<D3>, Option<Py<PyAny>>),
+    /// A 2D body not yet in a scene.
+    Own2(Body<D2>, Option<Py<PyAny>>),
+    /// Body `id` of a scene.
+    Attached(Arc<SceneHandle>, usize),
+}
+
+/// A particle or boundary body (SudoDEM `Body`).
+#[pyclass(name = "Body", module = "sudodem._core")]
+pub struct PyBody {
+    /// The data.
+    pub inner: Mutex<BodyInner>,
+}
+
+/// Run `$body` with `$b: &mut Body<$D>`; for attached bodies the scene is locked meanwhile.
+macro_rules! body_do {
+    ($slf:expr, $py:expr, $b:ident, $D:ident => $body:expr) => {{
+        let mut g = $slf.inner.lock().unwrap();
+        let att = match &*g {
+            BodyInner::Attached(h, id) => Some((h.clone(), *id)),
+            _ => None,
+        };
+        match att {
+            Some((h, id)) => {
+                drop(g);
+                let mut sg = h.lock($py);
+                match &mut *sg {
+                    AnyScene::D3(s) => {
+                        #[allow(dead_code)]
+                        type $D = D3;
+                        let n = s.bodies.len();
+                        let $b = s.bodies.get_mut(id).ok_or_else(|| {
+                            PyIndexError::new_err(format!(
+                                "body #{id} no longer exists (O has {n} bodies)"
+                            ))
+                        })?;
+                        $body
+                    }
+                    AnyScene::D2(s) => {
+                        #[allow(dead_code)]
+                        type $D = D2;
+                        let n = s.bodies.len();
+                        let $b = s.bodies.get_mut(id).ok_or_else(|| {
+                            PyIndexError::new_err(format!(
+                                "body #{id} no longer exists (O has {n} bodies)"
+                            ))
+                        })?;
+                        $body
+                    }
+                }
+            }
+            None => match &mut *g {
+                BodyInner::Own3($b, _) => {
+                    #[allow(dead_code)]
+                    type $D = D3;
+                    $body
+                }
+                BodyInner::Own2($b, _) => {
+                    #[allow(dead_code)]
+                    type $D = D2;
+                    $body
+                }
+                BodyInner::Attached(..) => unreachable!(),
+            },
+        }
+    }};
+}
+
+impl PyBody {
+    /// Tell the scene (if any) that the body changed how it is bounded or integrated.
+    pub fn bump(&self, py: Python<'_>) {
+        let h = match &*self.inner.lock().unwrap() {
+            BodyInner::Attached(h, _) => Some(h.clone()),
+            _ => None,
+        };
+        if let Some(h) = h {
+            let mut g = h.lock(py);
+            crate::with_scene!(&mut *g, s, D => s.bodies_changed());
+        }
+    }
+    /// A view on body `id` of a scene.
+    pub fn attached(h: Arc<SceneHandle>, id: usize) -> Self {
+        PyBody {
+            inner: Mutex::new(BodyInner::Attached(h, id)),
+        }
+    }
+}
+
+#[pymethods]
+impl PyBody {
+    /// Body id (-1 if not in a scene).
+    #[getter]
+    fn id(&self) -> i64 {
+        match &*self.inner.lock().unwrap() {
+            BodyInner::Attached(_, id) => *id as i64,
+            _ => -1,
+        }
+    }
+    /// The dynamic state.
+    #[getter]
+    fn state(slf: Bound<'_, Self>) -> PyState {
+        PyState { body: slf.unbind() }
+    }
+    /// The shape (`Sphere`, `Wall`, `Disk`).
+    #[getter]
+    fn shape(slf: Bound<'_, Self>) -> PyResult<Py<PyAny>> {
+        let py = slf.py();
+        let kind = {
+            let b = slf.borrow();
+            body_do!(b, py, body, D => Ok::<_, PyErr>(body.shape.kind()))?
+        };
+        let owner = slf.unbind();
+        Ok(match kind {
+            crate::shape::ShapeKind::Sphere => Py::new(py, PySphere { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Disk => Py::new(py, PyDisk { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Wall => Py::new(py, PyWall { body: owner })?.into_any(),
+        })
+    }
+    /// Material id in `O.materials`.
+    #[getter]
+    fn material(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let h_id = match &*self.inner.lock().unwrap() {
+            BodyInner::Attached(h, id) => Some((h.clone(), *id)),
+            BodyInner::Own3(_, m) | BodyInner::Own2(_, m) => {
+                return Ok(m
+                    .as_ref()
+                    .map(|m| m.clone_ref(py))
+                    .unwrap_or_else(|| py.None()))
+            }
+        };
+        let (h, id) = h_id.unwrap();
+        let mid = {
+            let mut g = h.lock(py);
+            crate::with_scene!(&mut *g, s, D => s.bodies.get(id).map(|b| b.material))
+        };
+        let mats = h.py_materials.lock().unwrap();
+        Ok(mid
+            .and_then(|m| mats.get(m))
+            .map(|m| m.clone_ref(py))
+            .unwrap_or_else(|| py.None()))
+    }
+    /// Alias of `material`.
+    #[getter]
+    fn mat(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        self.material(py)
+    }
+    /// Integrated by the Newton integrator.
+    #[getter]
+    fn dynamic(&self, py: Python<'_>) -> PyResult<bool> {
+        body_do!(self, py, b, D => Ok(b.dynamic))
+    }
+    #[setter]
+    fn set_dynamic(&self, py: Python<'_>, v: bool) -> PyResult<()> {
+        body_do!(self, py, b, D => {
+            if v && !(b.state.mass > 0.0) {
+                return Err(PyValueError::new_err("dynamic = True needs a body with mass > 0"));
+            }
+            b.dynamic = v;
+            Ok::<(), PyErr>(())
+        })?;
+        self.bump(py);
+        Ok(())
+    }
+    /// Group mask (bodies interact when their masks share a bit).
+    #[getter]
+    fn mask(&self, py: Python<'_>) -> PyResult<i32> {
+        body_do!(self, py, b, D => Ok(b.mask))
+    }
+    #[setter]
+    fn set_mask(&self, py: Python<'_>, v: i32) -> PyResult<()> {
+        body_do!(self, py, b, D => { b.mask = v; Ok::<(), PyErr>(()) })?;
+        self.bump(py);
+        Ok(())
+    }
+    /// Alias of `mask`.
+    #[getter]
+    #[pyo3(name = "groupMask")]
+    fn group_mask(&self, py: Python<'_>) -> PyResult<i32> {
+        self.mask(py)
+    }
+    /// Takes part in contact detection.
+    #[getter]
+    fn bounded(&self, py: Python<'_>) -> PyResult<bool> {
+        body_do!(self, py, b, D => Ok(b.bounded))
+    }
+    #[setter]
+    fn set_bounded(&self, py: Python<'_>, v: bool) -> PyResult<()> {
+        body_do!(self, py, b, D => { b.bounded = v; Ok::<(), PyErr>(()) })?;
+        self.bump(py);
+        Ok(())
+    }
+    /// Rotation integrated with the full Euler equations.
+    #[getter]
+    fn aspherical(&self, py: Python<'_>) -> PyResult<bool> {
+        body_do!(self, py, b, D => Ok(b.aspherical))
+    }
+    #[setter]
+    fn set_aspherical(&self, py: Python<'_>, v: bool) -> PyResult<()> {
+        body_do!(self, py, b, D => { b.aspherical = v; Ok(()) })
+    }
+    /// Always False (clumps are not implemented yet).
+    #[getter]
+    #[pyo3(name = "isClump")]
+    fn is_clump(&self) -> bool {
+        false
+    }
+    /// Always False (clumps are not implemented yet).
+    #[getter]
+    #[pyo3(name = "isClumpMember")]
+    fn is_clump_member(&self) -> bool {
+        false
+    }
+    /// Always True (clumps are not implemented yet).
+    #[getter]
+    #[pyo3(name = "isStandalone")]
+    fn is_standalone(&self) -> bool {
+        true
+    }
+    /// Ids of the bodies this body is in contact with (real interactions).
+    fn intrs(&self, py: Python<'_>) -> PyResult<Vec<(u32, u32)>> {
+        let (h, id) = match &*self.inner.lock().unwrap() {
+            BodyInner::Attached(h, id) => (h.clone(), *id as u32),
+            _ => return Ok(vec![]),
+        };
+        let mut g = h.lock(py);
+        Ok(
+            crate::with_scene!(&mut *g, s, D => s.interactions.list.iter().filter(|i| i.is_real() && (i.id1 == id || i.id2 == id)).map(|i| (i.id1, i.id2)).collect()),
+        )
+    }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let id = self.id();
+        body_do!(self, py, b, D => Ok(format!("<Body #{} {} at {:?}>", id, b.shape.kind().name(), b.state.pos.to_vec())))
+    }
+}
+
+/// Dynamic state of a body (SudoDEM `State`); `pos` is the mass centre.
+#[pyclass(name = "State", module = "sudodem._core")]
+pub struct PyState {
+    body: Py<PyBody>,
+}
+
+const STATE_ATTRS: &[&str] = &[
+    "pos",
+    "vel",
+    "angVel",
+    "ori",
+    "refPos",
+    "refOri",
+    "inertia",
+    "angMom",
+    "mass",
+    "blockedDOFs",
+    "isDamped",
+];
+
+fn state_get<D: DimPy>(py: Python<'_>, st: &State<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
+    Ok(Some(match name {
+        "pos" => D::v_to_py(py, &st.pos)?,
+        "vel" => D::v_to_py(py, &st.vel)?,
+        "angVel" => D::a_to_py(py, &st.ang_vel)?,
+        "ori" => D::r_to_py(py, &st.ori)?,
+        "refPos" => D::v_to_py(py, &st.ref_pos)?,
+        "refOri" => D::r_to_py(py, &st.ref_ori)?,
+        "inertia" => D::a_to_py(py, &st.inertia)?,
+        "angMom" => D::a_to_py(py, &st.angular_momentum())?,
+        "mass" => st.mass.into_pyobject(py)?.into_any().unbind(),
+        "blockedDOFs" => st.blocked_string().into_pyobject(py)?.into_any().unbind(),
+        "isDamped" => st
+            .is_damped
+            .into_pyobject(py)?
+            .to_owned()
+            .into_any()
+            .unbind(),
+        _ => return Ok(None),
+    }))
+}
+
+fn state_set<D: DimPy>(st: &mut State<D>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    let what = format!("State.{name}");
+    match name {
+        "pos" => st.pos = D::v_from_py(v, &what)?,
+        "vel" => st.vel = D::v_from_py(v, &what)?,
+        "angVel" => st.ang_vel = D::a_from_py(v, &what)?,
+        "ori" => st.ori = D::r_from_py(v, &what)?,
+        "refPos" => st.ref_pos = D::v_from_py(v, &what)?,
+        "refOri" => st.ref_ori = D::r_from_py(v, &what)?,
+        "inertia" => {
+            let i = D::a_from_py(v, &what)?;
+            for k in 0..<<D as Dim>::A as Linear>::LEN {
+                if !(i.get(k) > 0.0) {
+                    return Err(PyValueError::new_err(format!(
+                        "State.inertia component {} = {} is out of range: must be > 0",
+                        k,
+                        i.get(k)
+                    )));
+                }
+            }
+            st.inertia = i;
+        }
+        "mass" => {
+            let m: f64 = v.extract()?;
+            if !(m.is_finite() && m > 0.0) {
+                return Err(PyValueError::new_err(format!(
+                    "State.mass = {m} is out of range: must be a finite number > 0"
+                )));
+            }
+            st.mass = m;
+        }
+        "blockedDOFs" => {
+            st.blocked = State::<D>::parse_blocked(&v.extract::<String>()?).map_err(sim_err)?
+        }
+        "isDamped" => st.is_damped = v.extract()?,
+        _ => return Ok(false),
+    }
+    Ok(true)
+}
+
+#[pymethods]
+impl PyState {
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => state_get::<D>(py, &body.state, name))?.ok_or_else(|| {
+            pyo3::exceptions::PyAttributeError::new_err(format!("State has no attribute '{name}'"))
+        })
+    }
+    fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+        let b = self.body.borrow(py);
+        if body_do!(b, py, body, D => state_set::<D>(&mut body.state, name, v))? {
+            Ok(())
+        } else {
+            Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "State has no attribute '{name}' (allowed: {})",
+                STATE_ATTRS.join(", ")
+            )))
+        }
+    }
+    fn __dir__(&self) -> Vec<&'static str> {
+        let mut v = STATE_ATTRS.to_vec();
+        v.push("displ");
+        v
+    }
+    /// Displacement from `refPos`.
+    fn displ(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => <D as DimPy>::v_to_py(py, &(body.state.pos - body.state.ref_pos)))
+    }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => Ok(format!("<State pos={:?} vel={:?} mass={}>", body.state.pos.to_vec(), body.state.vel.to_vec(), body.state.mass)))
+    }
+}
+
+/// Sphere shape (view on a body).
+#[pyclass(name = "Sphere", module = "sudodem._core")]
+pub struct PySphere {
+    body: Py<PyBody>,
+}
+/// Disk shape, 2D (view on a body).
+#[pyclass(name = "Disk", module = "sudodem._core")]
+pub struct PyDisk {
+    body: Py<PyBody>,
+}
+/// Infinite axis-aligned wall (view on a body).
+#[pyclass(name = "Wall", module = "sudodem._core")]
+pub struct PyWall {
+    body: Py<PyBody>,
+}
+
+fn radius_of<D: Dim>(b: &Body<D>) -> PyResult<f64> {
+    b.shape
+        .radius()
+        .ok_or_else(|| PyValueError::new_err("shape has no radius"))
+}
+
+macro_rules! ball_shape {
+    ($t:ident) => {
+        #[pymethods]
+        impl $t {
+            /// Radius.
+            #[getter]
+            fn radius(&self, py: Python<'_>) -> PyResult<f64> {
+                let b = self.body.borrow(py);
+                body_do!(b, py, body, D => radius_of(body))
+            }
+            #[setter]
+            fn set_radius(&self, py: Python<'_>, r: f64) -> PyResult<()> {
+                if !(r.is_finite() && r > 0.0) {
+                    return Err(PyValueError::new_err(format!("radius = {r} is out of range: must be a finite number > 0")));
+                }
+                let b = self.body.borrow(py);
+                body_do!(b, py, body, D => {
+                    set_ball_radius(&mut body.shape, r);
+                    Ok::<(), PyErr>(())
+                })?;
+                b.bump(py);
+                Ok(())
+            }
+            /// Colour (r, g, b).
+            #[getter]
+            fn color(&self, py: Python<'_>) -> PyResult<(f64, f64, f64)> {
+                let b = self.body.borrow(py);
+                body_do!(b, py, body, D => { let c = body.shape.color(); Ok((c[0], c[1], c[2])) })
+            }
+            #[setter]
+            fn set_color(&self, py: Python<'_>, c: (f64, f64, f64)) -> PyResult<()> {
+                let b = self.body.borrow(py);
+                body_do!(b, py, body, D => { body.shape.set_color([c.0, c.1, c.2]); Ok(()) })
+            }
+        }
+    };
+}
+ball_shape!(PySphere);
+ball_shape!(PyDisk);
+
+/// Change the radius of a ball shape (sphere or disk).
+pub trait BallRadius {
+    /// Set the radius if the shape is a ball.
+    fn set_ball(&mut self, r: f64);
+}
+impl BallRadius for Shape3 {
+    fn set_ball(&mut self, r: f64) {
+        if let Shape3::Sphere(s) = self {
+            s.radius = r;
+        }
+    }
+}
+impl BallRadius for Shape2 {
+    fn set_ball(&mut self, r: f64) {
+        if let Shape2::Disk(s) = self {
+            s.radius = r;
+        }
+    }
+}
+fn set_ball_radius<S: BallRadius>(s: &mut S, r: f64) {
+    s.set_ball(r)
+}
+
+/// The wall of a shape, if it is one.
+pub trait AsWall {
+    /// Wall parameters (axis, sense).
+    fn wall(&self) -> Option<(usize, i32)>;
+}
+impl AsWall for Shape3 {
+    fn wall(&self) -> Option<(usize, i32)> {
+        match self {
+            Shape3::Wall(w) => Some((w.axis, w.sense)),
+            _ => None,
+        }
+    }
+}
+impl AsWall for Shape2 {
+    fn wall(&self) -> Option<(usize, i32)> {
+        match self {
+            Shape2::Wall(w) => Some((w.axis, w.sense)),
+            _ => None,
+        }
+    }
+}
+
+#[pymethods]
+impl PyWall {
+    /// Normal axis (0, 1, 2).
+    #[getter]
+    fn axis(&self, py: Python<'_>) -> PyResult<usize> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => Ok(body.shape.wall().map(|w| w.0).unwrap_or(0)))
+    }
+    /// Interacting side (-1, 0, +1).
+    #[getter]
+    fn sense(&self, py: Python<'_>) -> PyResult<i32> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => Ok(body.shape.wall().map(|w| w.1).unwrap_or(0)))
+    }
+    /// Colour (r, g, b).
+    #[getter]
+    fn color(&self, py: Python<'_>) -> PyResult<(f64, f64, f64)> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => { let c = body.shape.color(); Ok((c[0], c[1], c[2])) })
+    }
+}
+
+/// Shared body options of the `utils` constructors.
+pub fn finish_body<D: Dim>(
+    b: &mut Body<D>,
+    dynamic: Option<bool>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) {
+    b.dynamic = dynamic.unwrap_or(!fixed);
+    if fixed {
+        b.dynamic = false;
+    }
+    b.mask = mask;
+    if let Some(c) = color {
+        b.shape.set_color([c.0, c.1, c.2]);
+    }
+}

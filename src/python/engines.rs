@@ -1,0 +1,798 @@
+//! Engines and functors seen from Python. Functors are plain values; engines either own their
+//! data (before `O.engines = [...]`) or are views on an engine of the scene.
+
+use super::handle::SceneHandle;
+use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
+use crate::collider::BoundFunctor as RBound;
+use crate::engine::{
+    Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule,
+};
+use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
+use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::{Arc, Mutex};
+
+// ---------------------------------------------------------------- functors
+
+/// Base class of functors.
+#[pyclass(name = "Functor", module = "sudodem._core", subclass)]
+pub struct PyFunctor {
+    /// Label (a script variable of that name refers to it once its engine is in `O.engines`).
+    pub label: Mutex<String>,
+}
+
+#[pymethods]
+impl PyFunctor {
+    /// Label.
+    #[getter]
+    fn label(&self) -> String {
+        self.label.lock().unwrap().clone()
+    }
+    #[setter]
+    fn set_label(&self, l: String) {
+        *self.label.lock().unwrap() = l;
+    }
+}
+
+/// Base class of bounding functors (`Bo1_*`).
+#[pyclass(name = "BoundFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
+pub struct PyBoundFunctor {
+    /// Which shapes it bounds.
+    pub f: RBound,
+}
+/// Base class of geometry functors (`Ig2_*`).
+#[pyclass(name = "IGeomFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
+pub struct PyGeomFunctor {
+    /// Which shape pair it handles.
+    pub f: RGeom,
+}
+/// Base class of physics functors (`Ip2_*`).
+#[pyclass(name = "IPhysFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
+pub struct PyPhysFunctor {
+    /// Which material pair it handles.
+    pub f: RPhys,
+}
+/// Base class of contact laws (`Law2_*`).
+#[pyclass(name = "LawFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
+pub struct PyLawFunctor {
+    /// The law.
+    pub f: Mutex<RLaw>,
+}
+
+fn label_from(
+    kwargs: Option<&Bound<'_, PyDict>>,
+    class: &str,
+    allowed: &[&str],
+) -> PyResult<String> {
+    let mut label = String::new();
+    if let Some(kw) = kwargs {
+        for (k, v) in kw.iter() {
+            let name: String = k.extract()?;
+            if name == "label" {
+                label = v.extract()?;
+            } else if !allowed.contains(&name.as_str()) {
+                return Err(PyTypeError::new_err(format!(
+                    "{class}() got an unexpected keyword argument '{name}'"
+                )));
+            }
+        }
+    }
+    Ok(label)
+}
+
+macro_rules! functor_class {
+    ($rs:ident, $pyname:literal, $base:ident, $val:expr, [$($allowed:literal),*]) => {
+        #[doc = concat!("`", $pyname, "`.")]
+        #[pyclass(name = $pyname, module = "sudodem._core", extends = $base)]
+        pub struct $rs;
+        #[pymethods]
+        impl $rs {
+            #[new]
+            #[pyo3(signature = (**kwargs))]
+            fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+                let label = label_from(kwargs, $pyname, &[$($allowed),*])?;
+                Ok(PyClassInitializer::from(PyFunctor { label: Mutex::new(label) }).add_subclass($val).add_subclass($rs))
+            }
+        }
+    };
+}
+
+functor_class!(
+    Bo1SphereAabb,
+    "Bo1_Sphere_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::Sphere },
+    ["aabbEnlargeFactor"]
+);
+functor_class!(
+    Bo1WallAabb,
+    "Bo1_Wall_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::Wall },
+    []
+);
+functor_class!(
+    Bo1DiskAabb,
+    "Bo1_Disk_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::Disk },
+    []
+);
+functor_class!(
+    Ig2SphereSphere,
+    "Ig2_Sphere_Sphere_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor {
+        f: RGeom::SphereSphere
+    },
+    ["interactionDetectionFactor", "avoidGranularRatcheting"]
+);
+functor_class!(
+    Ig2SphereSphere6D,
+    "Ig2_Sphere_Sphere_ScGeom6D",
+    PyGeomFunctor,
+    PyGeomFunctor {
+        f: RGeom::SphereSphere
+    },
+    [
+        "interactionDetectionFactor",
+        "avoidGranularRatcheting",
+        "updateRotations",
+        "creep"
+    ]
+);
+functor_class!(
+    Ig2WallSphere,
+    "Ig2_Wall_Sphere_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor {
+        f: RGeom::WallSphere
+    },
+    []
+);
+functor_class!(
+    Ig2DiskDisk,
+    "Ig2_Disk_Disk_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: RGeom::DiskDisk },
+    []
+);
+functor_class!(
+    Ig2WallDisk,
+    "Ig2_Wall_Disk_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: RGeom::WallDisk },
+    []
+);
+functor_class!(
+    Ip2Frict,
+    "Ip2_FrictMat_FrictMat_FrictPhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::Frict },
+    ["frictAngle"]
+);
+functor_class!(
+    Ip2RolFrict,
+    "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::RolFrict },
+    []
+);
+functor_class!(
+    Law2CundallStrack,
+    "Law2_ScGeom_FrictPhys_CundallStrack",
+    PyLawFunctor,
+    PyLawFunctor {
+        f: Mutex::new(RLaw::CundallStrack)
+    },
+    ["neverErase", "sphericalBodies", "traceEnergy"]
+);
+
+/// `RollingResistanceLaw(use_rolling_resistance=True)`: the linear law plus, when enabled, the
+/// rolling and twisting resistance of Eq. (5) (needs `RolFrictMat` / `Ip2_RolFrictMat_...`).
+#[pyclass(name = "RollingResistanceLaw", module = "sudodem._core", extends = PyLawFunctor)]
+pub struct RollingResistanceLawPy;
+
+#[pymethods]
+impl RollingResistanceLawPy {
+    #[new]
+    #[pyo3(signature = (use_rolling_resistance = true, **kwargs))]
+    fn new(
+        use_rolling_resistance: bool,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let label = label_from(kwargs, "RollingResistanceLaw", &["traceEnergy"])?;
+        Ok(PyClassInitializer::from(PyFunctor {
+            label: Mutex::new(label),
+        })
+        .add_subclass(PyLawFunctor {
+            f: Mutex::new(RLaw::RollingResistance {
+                use_rolling_resistance,
+            }),
+        })
+        .add_subclass(RollingResistanceLawPy))
+    }
+    /// Apply the rolling/twisting moments of Eq. (5).
+    #[getter]
+    fn use_rolling_resistance(slf: PyRef<'_, Self>) -> bool {
+        slf.as_super().f.lock().unwrap().rolling()
+    }
+    #[setter]
+    fn set_use_rolling_resistance(slf: PyRef<'_, Self>, v: bool) {
+        *slf.as_super().f.lock().unwrap() = RLaw::RollingResistance {
+            use_rolling_resistance: v,
+        };
+    }
+}
+
+// ---------------------------------------------------------------- engines
+
+/// Where an engine's data lives.
+pub enum EngineInner {
+    /// Not in `O.engines`.
+    Detached(EngineSlot),
+    /// Engine `index` of a scene.
+    Attached(Arc<SceneHandle>, usize),
+}
+
+/// Base class of engines.
+#[pyclass(name = "Engine", module = "sudodem._core", subclass)]
+pub struct PyEngine {
+    /// The data.
+    pub inner: Mutex<EngineInner>,
+    /// Functor objects it holds (for labels).
+    pub functors: Vec<Py<PyAny>>,
+}
+
+impl PyEngine {
+    fn new_detached(e: Engine, label: String, functors: Vec<Py<PyAny>>) -> Self {
+        let mut slot = EngineSlot::new(e);
+        slot.label = label;
+        PyEngine {
+            inner: Mutex::new(EngineInner::Detached(slot)),
+            functors,
+        }
+    }
+    /// Run `f` on the engine data (and the scene dimension).
+    pub fn with<R>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut EngineSlot, usize) -> PyResult<R>,
+    ) -> PyResult<R> {
+        let mut g = self.inner.lock().unwrap();
+        match &mut *g {
+            EngineInner::Detached(s) => f(s, 3),
+            EngineInner::Attached(h, k) => {
+                let (h, k) = (h.clone(), *k);
+                drop(g);
+                let dim = h.dim;
+                let mut sg = h.lock(py);
+                crate::with_scene!(&mut *sg, s, D => {
+                    let slot = s.engines.get_mut(k).ok_or_else(|| PyValueError::new_err("engine no longer in O.engines"))?;
+                    f(slot, dim)
+                })
+            }
+        }
+    }
+    /// A copy of the engine data.
+    pub fn snapshot(&self, py: Python<'_>) -> PyResult<EngineSlot> {
+        self.with(py, |s, _| Ok(s.clone()))
+    }
+}
+
+fn vec_to_py(py: Python<'_>, v: &[f64; 3], dim: usize) -> PyResult<Py<PyAny>> {
+    Ok(if dim == 2 {
+        Py::new(py, Vector2::from_arr([v[0], v[1]]))?.into_any()
+    } else {
+        Py::new(py, Vector3::from_arr(*v))?.into_any()
+    })
+}
+
+fn get_attr(
+    py: Python<'_>,
+    slot: &EngineSlot,
+    dim: usize,
+    name: &str,
+) -> PyResult<Option<Py<PyAny>>> {
+    let o = |x: Bound<'_, PyAny>| Some(x.unbind());
+    Ok(match (name, &slot.engine) {
+        ("dead", _) => o(slot.dead.into_pyobject(py)?.to_owned().into_any()),
+        ("execCount", _) => o(slot.exec_count.into_pyobject(py)?.into_any()),
+        ("verletDist", Engine::Collider(c)) => o(c.verlet_dist.into_pyobject(py)?.into_any()),
+        ("numReinit", Engine::Collider(c)) => o(c.num_reinit.into_pyobject(py)?.into_any()),
+        ("numUpdates", Engine::Collider(c)) => o(c.num_updates.into_pyobject(py)?.into_any()),
+        ("damping", Engine::Newton(n)) => o(n.damping.into_pyobject(py)?.into_any()),
+        ("gravity", Engine::Newton(n)) => Some(vec_to_py(py, &n.gravity, dim)?),
+        ("maxVelocitySq", Engine::Newton(n)) => o(n.max_velocity_sq.into_pyobject(py)?.into_any()),
+        ("quiet_system_flag", Engine::Newton(n)) => {
+            o(n.quiet_system_flag.into_pyobject(py)?.to_owned().into_any())
+        }
+        ("isSuperquadrics", Engine::Newton(n)) => {
+            o(n.is_superquadrics.into_pyobject(py)?.into_any())
+        }
+        ("exactAsphericalRot", Engine::Newton(_)) => {
+            o(true.into_pyobject(py)?.to_owned().into_any())
+        }
+        ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
+        (_, Engine::External { schedule: s, .. }) => match name {
+            "iterPeriod" => o(s.iter_period.into_pyobject(py)?.into_any()),
+            "virtPeriod" => o(s.virt_period.into_pyobject(py)?.into_any()),
+            "realPeriod" => o(s.real_period.into_pyobject(py)?.into_any()),
+            "nDo" => o(s.n_do.into_pyobject(py)?.into_any()),
+            "initRun" => o(s.init_run.into_pyobject(py)?.to_owned().into_any()),
+            "iterLast" => o(s.iter_last.into_pyobject(py)?.into_any()),
+            "virtLast" => o(s.virt_last.into_pyobject(py)?.into_any()),
+            "realLast" => o(s.real_last.into_pyobject(py)?.into_any()),
+            "nDone" => o(s.n_done.into_pyobject(py)?.into_any()),
+            _ => None,
+        },
+        _ => None,
+    })
+}
+
+fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    let num = |what: &str| -> PyResult<f64> {
+        let x: f64 = v.extract().map_err(|_| {
+            PyTypeError::new_err(format!("{what} must be a number, got {}", type_name(v)))
+        })?;
+        finite(x, what)
+    };
+    match (name, &mut slot.engine) {
+        ("dead", _) => slot.dead = v.extract()?,
+        ("verletDist", Engine::Collider(c)) => {
+            c.verlet_dist = num("verletDist")?;
+            c.invalidate();
+        }
+        ("damping", Engine::Newton(n)) => {
+            let d = num("damping")?;
+            if !(0.0..1.0).contains(&d) {
+                return Err(PyValueError::new_err(format!(
+                    "damping = {d} is out of range: must be in [0, 1)"
+                )));
+            }
+            n.damping = d;
+        }
+        ("gravity", Engine::Newton(n)) => n.gravity = gravity_from(v)?,
+        ("quiet_system_flag", Engine::Newton(n)) => n.quiet_system_flag = v.extract()?,
+        ("isSuperquadrics", Engine::Newton(n)) => n.is_superquadrics = v.extract()?,
+        ("exactAsphericalRot" | "kinSplit" | "warnNoForceReset", Engine::Newton(_)) => {}
+        ("command", Engine::External { command, .. }) => *command = v.extract()?,
+        (_, Engine::External { schedule: s, .. }) => match name {
+            "iterPeriod" => s.iter_period = nonneg_int(v, "iterPeriod")?,
+            "virtPeriod" => s.virt_period = nonneg(num("virtPeriod")?, "virtPeriod")?,
+            "realPeriod" => s.real_period = nonneg(num("realPeriod")?, "realPeriod")?,
+            "nDo" => s.n_do = v.extract()?,
+            "initRun" => s.init_run = v.extract()?,
+            "iterLast" => s.iter_last = nonneg_int(v, "iterLast")?,
+            "virtLast" => s.virt_last = num("virtLast")?,
+            "realLast" => s.real_last = num("realLast")?,
+            "nDone" => s.n_done = nonneg_int(v, "nDone")?,
+            _ => return Ok(false),
+        },
+        _ => return Ok(false),
+    }
+    Ok(true)
+}
+
+fn nonneg(x: f64, what: &str) -> PyResult<f64> {
+    if x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(PyValueError::new_err(format!(
+            "{what} = {x} is out of range: must be >= 0"
+        )))
+    }
+}
+
+fn nonneg_int(v: &Bound<'_, PyAny>, what: &str) -> PyResult<u64> {
+    let x: i64 = v
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("{what} must be an integer")))?;
+    if x < 0 {
+        return Err(PyValueError::new_err(format!(
+            "{what} = {x} is out of range: must be >= 0"
+        )));
+    }
+    Ok(x as u64)
+}
+
+fn gravity_from(v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    if let Ok(a) = extract_arr::<3>(v, "gravity") {
+        return Ok(a);
+    }
+    let a = extract_arr::<2>(v, "gravity")
+        .map_err(|_| PyValueError::new_err("gravity must have 3 components (2 in 2D)"))?;
+    Ok([a[0], a[1], 0.0])
+}
+
+#[pymethods]
+impl PyEngine {
+    /// Label (a script variable of that name refers to it once in `O.engines`).
+    #[getter]
+    fn label(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |s, _| Ok(s.label.clone()))
+    }
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        self.with(py, |s, dim| {
+            get_attr(py, s, dim, name)?.ok_or_else(|| {
+                PyAttributeError::new_err(format!("{} has no attribute '{name}'", s.class_name()))
+            })
+        })
+    }
+    fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+        if name == "label" {
+            let l: String = v.extract()?;
+            return self.with(py, |s, _| {
+                s.label = l;
+                Ok(())
+            });
+        }
+        self.with(py, |s, _| {
+            if set_attr(s, name, v)? {
+                Ok(())
+            } else {
+                Err(PyAttributeError::new_err(format!(
+                    "{} has no attribute '{name}' (or it is read-only)",
+                    s.class_name()
+                )))
+            }
+        })
+    }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |s, _| {
+            Ok(format!("<{} label='{}'>", s.class_name(), s.label))
+        })
+    }
+}
+
+fn take_label(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(String, bool)> {
+    let mut label = String::new();
+    let mut dead = false;
+    if let Some(kw) = kwargs {
+        if let Some(l) = kw.get_item("label")? {
+            label = l.extract()?;
+            kw.del_item("label")?;
+        }
+        if let Some(d) = kw.get_item("dead")? {
+            dead = d.extract()?;
+            kw.del_item("dead")?;
+        }
+    }
+    Ok((label, dead))
+}
+
+/// Apply the remaining keyword arguments as attributes (unknown ones are a TypeError).
+fn apply_kwargs(
+    eng: &mut PyEngine,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    class: &str,
+    ignore: &[&str],
+) -> PyResult<()> {
+    let Some(kw) = kwargs else { return Ok(()) };
+    let EngineInner::Detached(slot) = eng.inner.get_mut().unwrap() else {
+        unreachable!()
+    };
+    for (k, v) in kw.iter() {
+        let name: String = k.extract()?;
+        if ignore.contains(&name.as_str()) {
+            continue;
+        }
+        if !set_attr(slot, &name, &v)? {
+            return Err(PyTypeError::new_err(format!(
+                "{class}() got an unexpected keyword argument '{name}'"
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn detached(
+    e: Engine,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    class: &str,
+    functors: Vec<Py<PyAny>>,
+    ignore: &[&str],
+) -> PyResult<PyEngine> {
+    let (label, dead) = take_label(kwargs)?;
+    let mut eng = PyEngine::new_detached(e, label, functors);
+    if let EngineInner::Detached(s) = eng.inner.get_mut().unwrap() {
+        s.dead = dead;
+    }
+    apply_kwargs(&mut eng, kwargs, class, ignore)?;
+    Ok(eng)
+}
+
+/// `ForceResetter()`: zeroes forces and torques at the start of each step.
+#[pyclass(name = "ForceResetter", module = "sudodem._core", extends = PyEngine)]
+pub struct PyForceResetter;
+#[pymethods]
+impl PyForceResetter {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        Ok(PyClassInitializer::from(detached(
+            Engine::ForceResetter,
+            kwargs,
+            "ForceResetter",
+            vec![],
+            &[],
+        )?)
+        .add_subclass(PyForceResetter))
+    }
+}
+
+fn list_of<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    obj.try_iter()
+        .map_err(|_| {
+            PyTypeError::new_err(format!(
+                "{what} must be a list of functors, got {}",
+                type_name(obj)
+            ))
+        })?
+        .collect()
+}
+
+/// `InsertionSortCollider([Bo1_...], verletDist=-0.5)`: sweep-and-prune broad phase.
+#[pyclass(name = "InsertionSortCollider", module = "sudodem._core", extends = PyEngine)]
+pub struct PyCollider;
+#[pymethods]
+impl PyCollider {
+    #[new]
+    #[pyo3(signature = (boundFunctors = None, verletDist = -0.5, **kwargs))]
+    #[allow(non_snake_case)]
+    fn new(
+        py: Python<'_>,
+        boundFunctors: Option<&Bound<'_, PyAny>>,
+        verletDist: f64,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let _ = py;
+        let mut fs = vec![];
+        let mut objs = vec![];
+        if let Some(l) = boundFunctors {
+            for (i, f) in list_of(l, "boundFunctors")?.iter().enumerate() {
+                let b = f.cast::<PyBoundFunctor>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "InsertionSortCollider: boundFunctors[{i}] must be a Bo1_* functor, got {}",
+                        type_name(f)
+                    ))
+                })?;
+                fs.push(b.borrow().f);
+                objs.push(f.clone().unbind());
+            }
+        }
+        finite(verletDist, "verletDist")?;
+        let e = Engine::Collider(InsertionSortCollider::new(fs, verletDist));
+        let ignore = [
+            "sortAxis",
+            "sortThenCollide",
+            "targetInterv",
+            "updatingDispFactor",
+            "minSweepDistFactor",
+            "allowBiggerThanPeriod",
+            "doSort",
+        ];
+        Ok(
+            PyClassInitializer::from(detached(e, kwargs, "InsertionSortCollider", objs, &ignore)?)
+                .add_subclass(PyCollider),
+        )
+    }
+}
+
+/// `InteractionLoop([Ig2_...], [Ip2_...], [Law2_...])`: narrow phase, physics and law.
+#[pyclass(name = "InteractionLoop", module = "sudodem._core", extends = PyEngine)]
+pub struct PyInteractionLoop;
+#[pymethods]
+impl PyInteractionLoop {
+    #[new]
+    #[pyo3(signature = (geoms = None, physs = None, laws = None, **kwargs))]
+    fn new(
+        geoms: Option<&Bound<'_, PyAny>>,
+        physs: Option<&Bound<'_, PyAny>>,
+        laws: Option<&Bound<'_, PyAny>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let mut objs = vec![];
+        let mut g = vec![];
+        let mut p = vec![];
+        let mut l = vec![];
+        if let Some(x) = geoms {
+            for (i, f) in list_of(x, "geoms")?.iter().enumerate() {
+                let b = f.cast::<PyGeomFunctor>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "InteractionLoop: the first list takes Ig2_* functors; item {i} is {}",
+                        type_name(f)
+                    ))
+                })?;
+                g.push(b.borrow().f);
+                objs.push(f.clone().unbind());
+            }
+        }
+        if let Some(x) = physs {
+            for (i, f) in list_of(x, "physs")?.iter().enumerate() {
+                let b = f.cast::<PyPhysFunctor>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "InteractionLoop: the second list takes Ip2_* functors; item {i} is {}",
+                        type_name(f)
+                    ))
+                })?;
+                p.push(b.borrow().f);
+                objs.push(f.clone().unbind());
+            }
+        }
+        if let Some(x) = laws {
+            for (i, f) in list_of(x, "laws")?.iter().enumerate() {
+                let b = f.cast::<PyLawFunctor>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "InteractionLoop: the third list takes Law2_* functors; item {i} is {}",
+                        type_name(f)
+                    ))
+                })?;
+                l.push(*b.borrow().f.lock().unwrap());
+                objs.push(f.clone().unbind());
+            }
+        }
+        let e = Engine::InteractionLoop(InteractionLoop::new(g, p, l));
+        Ok(PyClassInitializer::from(detached(
+            e,
+            kwargs,
+            "InteractionLoop",
+            objs,
+            &["eraseIntsInLoop"],
+        )?)
+        .add_subclass(PyInteractionLoop))
+    }
+}
+
+/// `NewtonIntegrator(damping=0.2, gravity=(0,0,0), ...)`: leapfrog integration with local damping.
+#[pyclass(name = "NewtonIntegrator", module = "sudodem._core", extends = PyEngine)]
+pub struct PyNewton;
+#[pymethods]
+impl PyNewton {
+    #[new]
+    #[pyo3(signature = (damping = 0.2, gravity = None, **kwargs))]
+    fn new(
+        damping: f64,
+        gravity: Option<&Bound<'_, PyAny>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        if !(damping.is_finite() && (0.0..1.0).contains(&damping)) {
+            return Err(PyValueError::new_err(format!(
+                "damping = {damping} is out of range: must be in [0, 1)"
+            )));
+        }
+        let g = match gravity {
+            Some(v) => gravity_from(v)?,
+            None => [0.0; 3],
+        };
+        let e = Engine::Newton(NewtonIntegrator::new(damping, g));
+        Ok(PyClassInitializer::from(detached(
+            e,
+            kwargs,
+            "NewtonIntegrator",
+            vec![],
+            &["isSuperellipse", "mask"],
+        )?)
+        .add_subclass(PyNewton))
+    }
+}
+
+/// What a `PyRunner` runs.
+pub enum PyCommand {
+    /// A compiled command string and the namespace it runs in.
+    Code(Py<PyAny>, Py<PyDict>),
+    /// A Python callable.
+    Callable(Py<PyAny>),
+}
+
+/// `PyRunner(command='f()', iterPeriod=0, virtPeriod=0, realPeriod=0, nDo=-1, initRun=False)`:
+/// runs a command string (in the namespace of the script that created it) or a callable.
+#[pyclass(name = "PyRunner", module = "sudodem._core", extends = PyEngine)]
+pub struct PyPyRunner {
+    /// The command.
+    pub cmd: Mutex<Option<PyCommand>>,
+}
+
+#[pymethods]
+impl PyPyRunner {
+    #[new]
+    #[pyo3(signature = (command = None, iterPeriod = 0, virtPeriod = 0.0, realPeriod = 0.0, nDo = -1, initRun = false, **kwargs))]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        command: Option<&Bound<'_, PyAny>>,
+        iterPeriod: i64,
+        virtPeriod: f64,
+        realPeriod: f64,
+        nDo: i64,
+        initRun: bool,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        if iterPeriod < 0 {
+            return Err(PyValueError::new_err(format!(
+                "iterPeriod = {iterPeriod} is out of range: must be >= 0"
+            )));
+        }
+        nonneg(finite(virtPeriod, "virtPeriod")?, "virtPeriod")?;
+        nonneg(finite(realPeriod, "realPeriod")?, "realPeriod")?;
+        let (text, cmd) = match command {
+            None => (String::new(), None),
+            Some(c) if c.is_callable() => {
+                let name = c
+                    .getattr("__name__")
+                    .map(|n| n.to_string())
+                    .unwrap_or_else(|_| c.repr().map(|r| r.to_string()).unwrap_or_default());
+                (
+                    format!("<callable {name}>"),
+                    Some(PyCommand::Callable(c.clone().unbind())),
+                )
+            }
+            Some(c) => {
+                let s: String = c.extract().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "PyRunner: command must be a string or a callable, got {}",
+                        type_name(c)
+                    ))
+                })?;
+                let code = py.import("builtins")?.getattr("compile")?.call1((
+                    s.as_str(),
+                    "<PyRunner>",
+                    "exec",
+                ))?;
+                let globals = caller_globals(py)?;
+                (s, Some(PyCommand::Code(code.unbind(), globals)))
+            }
+        };
+        let mut sched = PeriodicSchedule::new(iterPeriod as u64, virtPeriod, realPeriod);
+        sched.n_do = nDo;
+        sched.init_run = initRun;
+        let e = Engine::External {
+            schedule: sched,
+            command: text,
+        };
+        Ok(
+            PyClassInitializer::from(detached(e, kwargs, "PyRunner", vec![], &[])?).add_subclass(
+                PyPyRunner {
+                    cmd: Mutex::new(cmd),
+                },
+            ),
+        )
+    }
+}
+
+impl PyPyRunner {
+    /// Run the command once.
+    pub fn call(&self, py: Python<'_>) -> PyResult<()> {
+        let g = self.cmd.lock().unwrap();
+        match &*g {
+            None => Ok(()),
+            Some(PyCommand::Callable(c)) => {
+                let c = c.clone_ref(py);
+                drop(g);
+                c.call0(py).map(|_| ())
+            }
+            Some(PyCommand::Code(code, globals)) => {
+                let (code, globals) = (code.clone_ref(py), globals.clone_ref(py));
+                drop(g);
+                py.import("builtins")?
+                    .getattr("exec")?
+                    .call1((code, globals))
+                    .map(|_| ())
+            }
+        }
+    }
+}
+
+/// Globals of the innermost Python frame (the script creating the object), else `__main__`'s.
+pub fn caller_globals(py: Python<'_>) -> PyResult<Py<PyDict>> {
+    let sys = py.import("sys")?;
+    if let Ok(f) = sys.call_method1("_getframe", (0,)) {
+        if let Ok(g) = f.getattr("f_globals") {
+            if let Ok(d) = g.cast_into::<PyDict>() {
+                return Ok(d.unbind());
+            }
+        }
+    }
+    Ok(py.import("__main__")?.dict().unbind())
+}

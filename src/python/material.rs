@@ -1,0 +1,299 @@
+//! Materials seen from Python: `Material` ← `FrictMat` ← `RolFrictMat`, with keyword
+//! constructors and attributes named as in SudoDEM.
+
+use super::handle::{sim_err, SceneHandle};
+use crate::material::{FrictMat, Material, RolFrictMat};
+use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::{Arc, Mutex};
+
+/// Where a material's data lives.
+pub enum MatInner {
+    /// Not yet in `O.materials`.
+    Detached(Material, String),
+    /// Material `id` of a scene.
+    Attached(Arc<SceneHandle>, usize),
+}
+
+/// Base class of materials.
+#[pyclass(name = "Material", module = "sudodem._core", subclass)]
+pub struct PyMaterial {
+    /// The data.
+    pub inner: Mutex<MatInner>,
+}
+
+/// `FrictMat(young=1e9, poisson=0.25, frictionAngle=0.5, density=1000, betan=0, betas=0, label='')`.
+#[pyclass(name = "FrictMat", module = "sudodem._core", extends = PyMaterial, subclass)]
+pub struct PyFrictMat;
+
+/// `RolFrictMat(Kn=1e7, Ks=1e7, frictionAngle=0.5, density=1000, alphaKr=2, alphaKtw=2,
+/// etaRoll=-1, etaTwist=-1, betan=0, betas=0, young, poisson, label='')`; see the crate docs
+/// of `RolFrictMat` for how these map to β and ξ of Eq. (5).
+#[pyclass(name = "RolFrictMat", module = "sudodem._core", extends = PyFrictMat)]
+pub struct PyRolFrictMat;
+
+const FRICT_ATTRS: &[&str] = &[
+    "young",
+    "poisson",
+    "frictionAngle",
+    "density",
+    "betan",
+    "betas",
+];
+const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
+
+fn get_f(m: &Material, name: &str) -> Option<f64> {
+    let f = m.frict();
+    let v = match name {
+        "young" => f.young,
+        "poisson" => f.poisson,
+        "frictionAngle" => f.friction_angle,
+        "density" => f.density,
+        "betan" => f.betan,
+        "betas" => f.betas,
+        _ => match m {
+            Material::RolFrict(r) => match name {
+                "Kn" => r.kn,
+                "Ks" => r.ks,
+                "alphaKr" => r.alpha_kr,
+                "alphaKtw" => r.alpha_ktw,
+                "etaRoll" => r.eta_roll,
+                "etaTwist" => r.eta_twist,
+                _ => return None,
+            },
+            _ => return None,
+        },
+    };
+    Some(v)
+}
+
+fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
+    if let Material::RolFrict(r) = m {
+        let slot = match name {
+            "Kn" => Some(&mut r.kn),
+            "Ks" => Some(&mut r.ks),
+            "alphaKr" => Some(&mut r.alpha_kr),
+            "alphaKtw" => Some(&mut r.alpha_ktw),
+            "etaRoll" => Some(&mut r.eta_roll),
+            "etaTwist" => Some(&mut r.eta_twist),
+            _ => None,
+        };
+        if let Some(s) = slot {
+            *s = v;
+            return true;
+        }
+    }
+    let f = m.frict_mut();
+    let slot = match name {
+        "young" => &mut f.young,
+        "poisson" => &mut f.poisson,
+        "frictionAngle" => &mut f.friction_angle,
+        "density" => &mut f.density,
+        "betan" => &mut f.betan,
+        "betas" => &mut f.betas,
+        _ => return false,
+    };
+    *slot = v;
+    true
+}
+
+/// Build a material from keyword arguments (unknown names are a TypeError).
+fn from_kwargs(
+    mut m: Material,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    class: &str,
+) -> PyResult<(Material, String)> {
+    let mut label = String::new();
+    if let Some(kw) = kwargs {
+        for (k, v) in kw.iter() {
+            let name: String = k.extract()?;
+            if name == "label" {
+                label = v.extract()?;
+                continue;
+            }
+            let x: f64 = v
+                .extract()
+                .map_err(|_| PyTypeError::new_err(format!("{class}: {name} must be a number")))?;
+            if !set_f(&mut m, &name, x) {
+                let allowed: Vec<&str> = FRICT_ATTRS
+                    .iter()
+                    .chain(if class == "RolFrictMat" {
+                        ROL_ATTRS
+                    } else {
+                        &[]
+                    })
+                    .copied()
+                    .collect();
+                return Err(PyTypeError::new_err(format!(
+                    "{class}: unknown attribute '{name}' (allowed: label, {})",
+                    allowed.join(", ")
+                )));
+            }
+        }
+    }
+    m.validate().map_err(sim_err)?;
+    Ok((m, label))
+}
+
+#[pymethods]
+impl PyFrictMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) = from_kwargs(Material::Frict(FrictMat::default()), kwargs, "FrictMat")?;
+        Ok(PyClassInitializer::from(PyMaterial {
+            inner: Mutex::new(MatInner::Detached(m, label)),
+        })
+        .add_subclass(PyFrictMat))
+    }
+}
+
+#[pymethods]
+impl PyRolFrictMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) = from_kwargs(
+            Material::RolFrict(RolFrictMat::default()),
+            kwargs,
+            "RolFrictMat",
+        )?;
+        Ok(PyClassInitializer::from(PyMaterial {
+            inner: Mutex::new(MatInner::Detached(m, label)),
+        })
+        .add_subclass(PyFrictMat)
+        .add_subclass(PyRolFrictMat))
+    }
+}
+
+impl PyMaterial {
+    /// Run `f` on the material data (locking the scene for attached materials).
+    pub fn with<R>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>,
+    ) -> PyResult<R> {
+        let mut g = self.inner.lock().unwrap();
+        match &mut *g {
+            MatInner::Detached(m, l) => f(m, l),
+            MatInner::Attached(h, id) => {
+                let (h, id) = (h.clone(), *id);
+                drop(g);
+                let mut sg = h.lock(py);
+                crate::with_scene!(&mut *sg, s, D => {
+                    let n = s.materials.len();
+                    if id >= n {
+                        return Err(PyValueError::new_err(format!("material #{id} no longer exists")));
+                    }
+                    let (m, l) = (&mut s.materials[id], &mut s.material_labels[id]);
+                    f(m, l)
+                })
+            }
+        }
+    }
+
+    /// Create the Python object of the right class for a scene material.
+    pub fn wrap(py: Python<'_>, m: &Material, inner: MatInner) -> PyResult<Py<PyAny>> {
+        let base = PyMaterial {
+            inner: Mutex::new(inner),
+        };
+        Ok(match m {
+            Material::Frict(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat))?.into_any()
+            }
+            Material::RolFrict(_) => Py::new(
+                py,
+                PyClassInitializer::from(base)
+                    .add_subclass(PyFrictMat)
+                    .add_subclass(PyRolFrictMat),
+            )?
+            .into_any(),
+        })
+    }
+}
+
+#[pymethods]
+impl PyMaterial {
+    /// Id in `O.materials` (-1 if not appended).
+    #[getter]
+    fn id(&self) -> i64 {
+        match &*self.inner.lock().unwrap() {
+            MatInner::Attached(_, id) => *id as i64,
+            _ => -1,
+        }
+    }
+    /// Label.
+    #[getter]
+    fn label(&self, py: Python<'_>) -> PyResult<String> {
+        self.with(py, |_, l| Ok(l.clone()))
+    }
+    #[setter]
+    fn set_label(&self, py: Python<'_>, v: String) -> PyResult<()> {
+        self.with(py, |_, l| {
+            *l = v;
+            Ok(())
+        })
+    }
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<f64> {
+        self.with(py, |m, _| {
+            get_f(m, name).ok_or_else(|| {
+                PyAttributeError::new_err(format!("material has no attribute '{name}'"))
+            })
+        })
+    }
+    fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+        if name == "label" {
+            return self.set_label(py, v.extract()?);
+        }
+        let x: f64 = v
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("{name} must be a number")))?;
+        self.with(py, |m, _| {
+            let old = m.clone();
+            if !set_f(m, name, x) {
+                return Err(PyAttributeError::new_err(format!(
+                    "material has no attribute '{name}'"
+                )));
+            }
+            if let Err(e) = m.validate() {
+                *m = old;
+                return Err(sim_err(e));
+            }
+            Ok(())
+        })
+    }
+    fn __dir__(&self, py: Python<'_>) -> PyResult<Vec<String>> {
+        self.with(py, |m, _| {
+            let mut v: Vec<String> = vec!["id".into(), "label".into()];
+            v.extend(FRICT_ATTRS.iter().map(|s| s.to_string()));
+            if matches!(m, Material::RolFrict(_)) {
+                v.extend(ROL_ATTRS.iter().map(|s| s.to_string()));
+            }
+            Ok(v)
+        })
+    }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let id = self.id();
+        self.with(py, |m, l| {
+            let names: Vec<&str> = FRICT_ATTRS
+                .iter()
+                .chain(if matches!(m, Material::RolFrict(_)) {
+                    ROL_ATTRS
+                } else {
+                    &[]
+                })
+                .copied()
+                .collect();
+            let attrs: Vec<String> = names
+                .iter()
+                .map(|n| format!("{n}={}", get_f(m, n).unwrap()))
+                .collect();
+            Ok(format!(
+                "<{} #{id} '{l}' {}>",
+                m.kind().name(),
+                attrs.join(", ")
+            ))
+        })
+    }
+}

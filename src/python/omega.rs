@@ -1,0 +1,1197 @@
+//! `O` (SudoDEM's `Omega`) and its containers: bodies, interactions, materials, forces; the
+//! run loop (in the calling thread with the GIL released, or in a background thread).
+
+use super::body::{finish_body, BodyInner, PyBody};
+use super::engines::{EngineInner, PyEngine, PyPyRunner};
+use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
+use super::material::{MatInner, PyMaterial};
+use super::values::{extract_arr, finite, type_name};
+use crate::material::{FrictMat, Material};
+use crate::math::{Dim, Linear, D2, D3};
+use crate::scene::{Scene, Yield};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
+use pyo3::exceptions::{PyIndexError, PyKeyError, PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
+use std::sync::atomic::Ordering;
+use std::sync::{Arc, OnceLock};
+use std::time::Duration;
+
+static O3: OnceLock<Arc<SceneHandle>> = OnceLock::new();
+static O2: OnceLock<Arc<SceneHandle>> = OnceLock::new();
+
+/// The process-wide scene of a dimension.
+pub fn global(dim: usize) -> Arc<SceneHandle> {
+    if dim == 2 {
+        O2.get_or_init(|| SceneHandle::new(2)).clone()
+    } else {
+        O3.get_or_init(|| SceneHandle::new(3)).clone()
+    }
+}
+
+/// The simulation (`O`): time, engines, bodies, interactions, materials, forces.
+#[pyclass(name = "Omega", module = "sudodem._core")]
+pub struct Omega {
+    /// The scene.
+    pub h: Arc<SceneHandle>,
+}
+
+fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResult<()> {
+    loop {
+        let r = {
+            let mut g = h.lock_nogil();
+            crate::with_scene!(&mut *g, s, D => s.advance(target, &h.stop, Some(Duration::from_millis(20))))
+        };
+        match r.map_err(sim_err)? {
+            Yield::Done => return Ok(()),
+            Yield::Slice => {
+                if foreground {
+                    Python::attach(|py| py.check_signals())?;
+                }
+                if h.waiters.load(Ordering::SeqCst) > 0 {
+                    std::thread::sleep(Duration::from_micros(300));
+                }
+            }
+            Yield::External(k) => Python::attach(|py| -> PyResult<()> {
+                let eng = h.py_engines.lock().unwrap().get(k).map(|e| e.clone_ref(py));
+                if let Some(e) = eng {
+                    if let Ok(r) = e.bind(py).cast::<PyPyRunner>() {
+                        r.borrow().call(py)?;
+                    }
+                }
+                Ok(())
+            })?,
+        }
+    }
+}
+
+impl Omega {
+    fn wait_impl(&self, py: Python<'_>) -> PyResult<()> {
+        let t = self.h.thread.lock().unwrap().take();
+        if let Some(t) = t {
+            py.detach(|| {
+                let _ = t.join();
+            });
+        }
+        if let Some(e) = self.h.error.lock().unwrap().take() {
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    /// Give every Python engine/material object its own copy of the data and forget them.
+    fn detach_all(&self, py: Python<'_>) {
+        let engines: Vec<Py<PyAny>> = self.h.py_engines.lock().unwrap().drain(..).collect();
+        for e in engines {
+            if let Ok(pe) = e.bind(py).cast::<PyEngine>() {
+                if let Ok(slot) = pe.borrow().snapshot(py) {
+                    *pe.borrow().inner.lock().unwrap() = EngineInner::Detached(slot);
+                }
+            }
+        }
+        let mats: Vec<Py<PyAny>> = self.h.py_materials.lock().unwrap().drain(..).collect();
+        for m in mats {
+            if let Ok(pm) = m.bind(py).cast::<PyMaterial>() {
+                if let Ok((mm, l)) = pm.borrow().with(py, |m, l| Ok((m.clone(), l.clone()))) {
+                    *pm.borrow().inner.lock().unwrap() = MatInner::Detached(mm, l);
+                }
+            }
+        }
+    }
+
+    fn ensure_stopped(&self, what: &str) -> PyResult<()> {
+        if self.h.running.load(Ordering::SeqCst) {
+            return Err(PyRuntimeError::new_err(format!(
+                "{what} while the simulation is running: call O.pause() or O.wait() first"
+            )));
+        }
+        Ok(())
+    }
+}
+
+fn set_builtin(py: Python<'_>, label: &str, obj: &Py<PyAny>) -> PyResult<()> {
+    if !label.is_empty() {
+        py.import("builtins")?.setattr(label, obj.clone_ref(py))?;
+    }
+    Ok(())
+}
+
+#[pymethods]
+impl Omega {
+    #[new]
+    #[pyo3(signature = (dim = 3))]
+    fn new(dim: usize) -> PyResult<Self> {
+        if dim != 2 && dim != 3 {
+            return Err(PyValueError::new_err(format!(
+                "dim = {dim} is out of range: must be 2 or 3"
+            )));
+        }
+        Ok(Omega { h: global(dim) })
+    }
+    /// Iteration number.
+    #[getter]
+    fn iter(&self, py: Python<'_>) -> u64 {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.iter)
+    }
+    /// Simulated time.
+    #[getter]
+    fn time(&self, py: Python<'_>) -> f64 {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.time)
+    }
+    /// Wall-clock seconds since the scene was created.
+    #[getter]
+    fn realtime(&self, py: Python<'_>) -> f64 {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.real_time())
+    }
+    /// Time step.
+    #[getter]
+    fn dt(&self, py: Python<'_>) -> f64 {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.dt)
+    }
+    #[setter]
+    fn set_dt(&self, py: Python<'_>, dt: f64) -> PyResult<()> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "O.dt = {dt} is out of range: must be a finite number > 0"
+            )));
+        }
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.dt = dt);
+        Ok(())
+    }
+    /// Stop when reaching this iteration (0: off).
+    #[getter]
+    #[pyo3(name = "stopAtIter")]
+    fn stop_at_iter(&self, py: Python<'_>) -> u64 {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.stop_at_iter)
+    }
+    #[setter]
+    #[pyo3(name = "stopAtIter")]
+    fn set_stop_at_iter(&self, py: Python<'_>, v: u64) {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.stop_at_iter = v);
+    }
+    /// Number of worker threads.
+    #[getter]
+    #[pyo3(name = "numThreads")]
+    fn num_threads(&self) -> usize {
+        crate::parallel::num_threads()
+    }
+    /// Is a run in progress?
+    #[getter]
+    fn running(&self) -> bool {
+        self.h.running.load(Ordering::SeqCst)
+    }
+    /// Always False (periodic cells are not implemented yet).
+    #[getter]
+    fn periodic(&self) -> bool {
+        false
+    }
+    /// 2 or 3.
+    #[getter]
+    fn dim(&self) -> usize {
+        self.h.dim
+    }
+    /// The engine list.
+    #[getter]
+    fn engines(&self, py: Python<'_>) -> Vec<Py<PyAny>> {
+        self.h
+            .py_engines
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|e| e.clone_ref(py))
+            .collect()
+    }
+    #[setter]
+    fn set_engines(&self, py: Python<'_>, list: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.ensure_stopped("cannot assign O.engines")?;
+        let items: Vec<Bound<'_, PyAny>> = list
+            .try_iter()
+            .map_err(|_| PyTypeError::new_err("O.engines must be a list of engines"))?
+            .collect::<PyResult<_>>()?;
+        let mut slots = Vec::with_capacity(items.len());
+        for (i, it) in items.iter().enumerate() {
+            let e = it.cast::<PyEngine>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "O.engines[{i}] must be an engine, got {}",
+                    type_name(it)
+                ))
+            })?;
+            slots.push(e.borrow().snapshot(py)?);
+        }
+        // Old engines get their own copies; the new ones become views on the scene.
+        let old: Vec<Py<PyAny>> = self.h.py_engines.lock().unwrap().drain(..).collect();
+        for e in old {
+            let pe = e.bind(py).cast::<PyEngine>()?.borrow();
+            if let Ok(slot) = pe.snapshot(py) {
+                *pe.inner.lock().unwrap() = EngineInner::Detached(slot);
+            }
+        }
+        {
+            let mut g = self.h.lock(py);
+            crate::with_scene!(&mut *g, s, D => {
+                s.engines = slots;
+                s.engine_cursor = 0;
+            });
+        }
+        let mut new = Vec::with_capacity(items.len());
+        for (k, it) in items.iter().enumerate() {
+            let pe = it.cast::<PyEngine>()?.borrow();
+            *pe.inner.lock().unwrap() = EngineInner::Attached(self.h.clone(), k);
+            new.push(it.clone().unbind());
+        }
+        *self.h.py_engines.lock().unwrap() = new;
+        // Labels become script variables (builtins), as in SudoDEM.
+        for it in &items {
+            let pe = it.cast::<PyEngine>()?.borrow();
+            let label = pe.snapshot(py)?.label;
+            set_builtin(py, &label, &it.clone().unbind())?;
+            for f in &pe.functors {
+                if let Ok(pf) = f.bind(py).cast::<super::engines::PyFunctor>() {
+                    let l = pf.borrow().label.lock().unwrap().clone();
+                    set_builtin(py, &l, f)?;
+                }
+            }
+        }
+        Ok(())
+    }
+    /// Bodies.
+    #[getter]
+    fn bodies(&self) -> BodyContainer {
+        BodyContainer { h: self.h.clone() }
+    }
+    /// Interactions.
+    #[getter]
+    fn interactions(&self) -> InteractionContainer {
+        InteractionContainer { h: self.h.clone() }
+    }
+    /// Materials.
+    #[getter]
+    fn materials(&self) -> MaterialContainer {
+        MaterialContainer { h: self.h.clone() }
+    }
+    /// Forces and torques on bodies.
+    #[getter]
+    fn forces(&self) -> ForceContainer {
+        ForceContainer { h: self.h.clone() }
+    }
+    /// Run `nSteps` steps (-1: until `O.pause()` or `stopAtIter`). `wait=True` returns when
+    /// done; otherwise the run goes on in the background (`O.wait()`, `O.pause()`).
+    #[pyo3(signature = (nSteps = -1, wait = false))]
+    #[allow(non_snake_case)]
+    fn run(&self, py: Python<'_>, nSteps: i64, wait: bool) -> PyResult<()> {
+        if self.h.running.load(Ordering::SeqCst) {
+            if wait {
+                return Err(PyRuntimeError::new_err("O.run(..., wait=True): a run is already in progress (O.wait() or O.pause() first)"));
+            }
+            return Ok(());
+        }
+        let target = if nSteps < 0 {
+            None
+        } else {
+            let mut g = self.h.lock(py);
+            Some(crate::with_scene!(&mut *g, s, D => s.iter) + nSteps as u64)
+        };
+        self.h.stop.store(false, Ordering::SeqCst);
+        self.h.running.store(true, Ordering::SeqCst);
+        if wait {
+            let h = self.h.clone();
+            let r = py.detach(move || drive(&h, target, true));
+            self.h.running.store(false, Ordering::SeqCst);
+            return r;
+        }
+        let h = self.h.clone();
+        let t = std::thread::spawn(move || {
+            let r = drive(&h, target, false);
+            if let Err(e) = r {
+                Python::attach(|py| {
+                    e.clone_ref(py).print(py);
+                });
+                *h.error.lock().unwrap() = Some(e);
+            }
+            h.running.store(false, Ordering::SeqCst);
+        });
+        *self.h.thread.lock().unwrap() = Some(t);
+        Ok(())
+    }
+    /// Run one step.
+    fn step(&self, py: Python<'_>) -> PyResult<()> {
+        self.run(py, 1, true)
+    }
+    /// Wait for a background run to finish (re-raises its error, if any).
+    fn wait(&self, py: Python<'_>) -> PyResult<()> {
+        self.wait_impl(py)
+    }
+    /// Stop a background run at the end of the current step.
+    fn pause(&self, py: Python<'_>) -> PyResult<()> {
+        self.h.stop.store(true, Ordering::SeqCst);
+        let r = self.wait_impl(py);
+        self.h.stop.store(false, Ordering::SeqCst);
+        r
+    }
+    /// Empty the scene (bodies, interactions, materials, engines, time).
+    fn reset(&self, py: Python<'_>) -> PyResult<()> {
+        self.pause(py)?;
+        self.detach_all(py);
+        let mut g = self.h.lock(py);
+        *g = if self.h.dim == 2 {
+            AnyScene::D2(Scene::new())
+        } else {
+            AnyScene::D3(Scene::new())
+        };
+        Ok(())
+    }
+}
+
+/// Resolve a body's material object to a material id of the scene (appending it if needed).
+fn material_id(py: Python<'_>, h: &Arc<SceneHandle>, m: Option<&Py<PyAny>>) -> PyResult<usize> {
+    let Some(m) = m else {
+        let n = { crate::with_scene!(&mut *h.lock(py), s, D => s.materials.len()) };
+        if n > 0 {
+            return Ok(n - 1);
+        }
+        let id = add_material(
+            py,
+            h,
+            Material::Frict(FrictMat {
+                young: 1e7,
+                poisson: 0.3,
+                friction_angle: 0.5,
+                density: 1000.0,
+                ..Default::default()
+            }),
+            String::new(),
+            None,
+        )?;
+        return Ok(id);
+    };
+    let pm = m
+        .bind(py)
+        .cast::<PyMaterial>()
+        .map_err(|_| PyTypeError::new_err("material must be a Material"))?;
+    let att = match &*pm.borrow().inner.lock().unwrap() {
+        MatInner::Attached(hh, id) if Arc::ptr_eq(hh, h) => Some(*id),
+        _ => None,
+    };
+    if let Some(id) = att {
+        return Ok(id);
+    }
+    MaterialContainer { h: h.clone() }.append_obj(py, pm)
+}
+
+fn add_material(
+    py: Python<'_>,
+    h: &Arc<SceneHandle>,
+    m: Material,
+    label: String,
+    obj: Option<Py<PyAny>>,
+) -> PyResult<usize> {
+    let id = {
+        let mut g = h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.add_material_labeled(m.clone(), label.clone()).map_err(sim_err)?)
+    };
+    let obj = match obj {
+        Some(o) => o,
+        None => PyMaterial::wrap(py, &m, MatInner::Attached(h.clone(), id))?,
+    };
+    set_builtin(py, &label, &obj)?;
+    h.py_materials.lock().unwrap().push(obj);
+    Ok(id)
+}
+
+/// `O.bodies`.
+#[pyclass(name = "BodyContainer", module = "sudodem._core")]
+pub struct BodyContainer {
+    h: Arc<SceneHandle>,
+}
+
+impl BodyContainer {
+    fn append_one(&self, py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<usize> {
+        let pb = obj.cast::<PyBody>().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "O.bodies.append: expected a Body, got {}",
+                type_name(obj)
+            ))
+        })?;
+        let pb = pb.borrow();
+        let mut inner = pb.inner.lock().unwrap();
+        let mat_obj = match &*inner {
+            BodyInner::Attached(_, id) => {
+                return Err(PyValueError::new_err(format!(
+                    "this body is already in the scene as #{id}"
+                )))
+            }
+            BodyInner::Own3(_, m) | BodyInner::Own2(_, m) => m.as_ref().map(|m| m.clone_ref(py)),
+        };
+        let dim_ok = matches!(
+            (&*inner, self.h.dim),
+            (BodyInner::Own3(..), 3) | (BodyInner::Own2(..), 2)
+        );
+        if !dim_ok {
+            return Err(PyTypeError::new_err(format!(
+                "O.bodies.append: a body of the other dimension cannot go into this {}D scene",
+                self.h.dim
+            )));
+        }
+        let mid = material_id(py, &self.h, mat_obj.as_ref())?;
+        let id = {
+            let mut g = self.h.lock(py);
+            match (&mut *g, &mut *inner) {
+                (AnyScene::D3(s), BodyInner::Own3(b, _)) => {
+                    let mut b = b.clone();
+                    b.material = mid;
+                    s.add_body(b).map_err(sim_err)?
+                }
+                (AnyScene::D2(s), BodyInner::Own2(b, _)) => {
+                    let mut b = b.clone();
+                    b.material = mid;
+                    s.add_body(b).map_err(sim_err)?
+                }
+                _ => unreachable!(),
+            }
+        };
+        *inner = BodyInner::Attached(self.h.clone(), id);
+        Ok(id)
+    }
+
+    fn bulk<F>(&self, py: Python<'_>, f: F) -> Py<PyArray2<f64>>
+    where
+        F: Fn(&mut AnyScene) -> (usize, usize, Vec<f64>),
+    {
+        let (n, d, data) = f(&mut self.h.lock(py));
+        Array2::from_shape_vec((n, d), data)
+            .unwrap()
+            .into_pyarray(py)
+            .unbind()
+    }
+}
+
+#[pymethods]
+impl BodyContainer {
+    /// Append a body or a list of bodies; returns the id or the list of ids.
+    fn append(&self, py: Python<'_>, b: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        if b.cast::<PyBody>().is_ok() {
+            return Ok(self
+                .append_one(py, b)?
+                .into_pyobject(py)?
+                .into_any()
+                .unbind());
+        }
+        let items: Vec<Bound<'_, PyAny>> = b
+            .try_iter()
+            .map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "O.bodies.append: expected a Body or a list of bodies, got {}",
+                    type_name(b)
+                ))
+            })?
+            .collect::<PyResult<_>>()?;
+        let mut ids = Vec::with_capacity(items.len());
+        for it in &items {
+            ids.push(self.append_one(py, it)?);
+        }
+        Ok(PyList::new(py, ids)?.into_any().unbind())
+    }
+    fn __len__(&self, py: Python<'_>) -> usize {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.bodies.len())
+    }
+    fn __getitem__(&self, py: Python<'_>, id: isize) -> PyResult<PyBody> {
+        let n = self.__len__(py) as isize;
+        let k = if id < 0 { id + n } else { id };
+        if !(0..n).contains(&k) {
+            return Err(PyIndexError::new_err(format!(
+                "body id {id} out of range (O has {n} bodies)"
+            )));
+        }
+        Ok(PyBody::attached(self.h.clone(), k as usize))
+    }
+    fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let n = self.__len__(py);
+        let l: Vec<PyBody> = (0..n)
+            .map(|k| PyBody::attached(self.h.clone(), k))
+            .collect();
+        Ok(PyList::new(py, l)?
+            .into_any()
+            .try_iter()?
+            .into_any()
+            .unbind())
+    }
+    /// Positions of all bodies as an (N, dim) array.
+    fn positions(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), D::N, s.bodies.iter().flat_map(|b| b.state.pos.to_vec()).collect())))
+    }
+    /// Velocities of all bodies as an (N, dim) array.
+    fn velocities(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), D::N, s.bodies.iter().flat_map(|b| b.state.vel.to_vec()).collect())))
+    }
+    /// Angular velocities as an (N, 3) array ((N, 1) in 2D).
+    #[pyo3(name = "angularVelocities")]
+    fn angular_velocities(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), <<D as Dim>::A as Linear>::LEN, s.bodies.iter().flat_map(|b| b.state.ang_vel.to_vec()).collect())))
+    }
+    /// Masses as an (N, 1) array.
+    fn masses(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), 1, s.bodies.iter().map(|b| b.state.mass).collect())))
+    }
+    /// Set all positions from an (N, dim) array.
+    #[pyo3(name = "setPositions")]
+    fn set_positions(&self, py: Python<'_>, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+        self.set_bulk(py, a, "positions", true)
+    }
+    /// Set all velocities from an (N, dim) array.
+    #[pyo3(name = "setVelocities")]
+    fn set_velocities(&self, py: Python<'_>, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+        self.set_bulk(py, a, "velocities", false)
+    }
+}
+
+impl BodyContainer {
+    fn set_bulk(
+        &self,
+        py: Python<'_>,
+        a: PyReadonlyArray2<'_, f64>,
+        what: &str,
+        pos: bool,
+    ) -> PyResult<()> {
+        let a = a.as_array();
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            if a.shape() != [s.bodies.len(), D::N] {
+                return Err(PyValueError::new_err(format!("{what}: expected shape ({}, {}), got {:?}", s.bodies.len(), D::N, a.shape())));
+            }
+            if a.iter().any(|x| !x.is_finite()) {
+                return Err(PyValueError::new_err(format!("{what}: values must be finite")));
+            }
+            for (b, row) in s.bodies.iter_mut().zip(a.rows()) {
+                let v = <D as Dim>::V::from_slice(row.as_slice().unwrap_or(&row.to_vec()));
+                if pos { b.state.pos = v } else { b.state.vel = v }
+            }
+            Ok(())
+        })
+    }
+}
+
+/// `O.materials`.
+#[pyclass(name = "MaterialContainer", module = "sudodem._core")]
+pub struct MaterialContainer {
+    h: Arc<SceneHandle>,
+}
+
+impl MaterialContainer {
+    fn append_obj(&self, py: Python<'_>, pm: &Bound<'_, PyMaterial>) -> PyResult<usize> {
+        let b = pm.borrow();
+        let (m, label) = match &*b.inner.lock().unwrap() {
+            MatInner::Detached(m, l) => (m.clone(), l.clone()),
+            MatInner::Attached(_, id) => {
+                return Err(PyValueError::new_err(format!(
+                    "this material is already in O.materials as #{id}"
+                )))
+            }
+        };
+        let id = add_material(py, &self.h, m, label, Some(pm.clone().into_any().unbind()))?;
+        *b.inner.lock().unwrap() = MatInner::Attached(self.h.clone(), id);
+        Ok(id)
+    }
+}
+
+#[pymethods]
+impl MaterialContainer {
+    /// Append a material; returns its id.
+    fn append(&self, py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<usize> {
+        let pm = m.cast::<PyMaterial>().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "O.materials.append: expected a Material, got {}",
+                type_name(m)
+            ))
+        })?;
+        self.append_obj(py, pm)
+    }
+    fn __len__(&self) -> usize {
+        self.h.py_materials.lock().unwrap().len()
+    }
+    fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let mats = self.h.py_materials.lock().unwrap();
+        if let Ok(label) = key.extract::<String>() {
+            drop(mats);
+            let i = self.index(py, &label)?;
+            return Ok(self.h.py_materials.lock().unwrap()[i].clone_ref(py));
+        }
+        let i: isize = key.extract()?;
+        let n = mats.len() as isize;
+        let k = if i < 0 { i + n } else { i };
+        if !(0..n).contains(&k) {
+            return Err(PyIndexError::new_err(format!(
+                "material id {i} out of range (O has {n} materials)"
+            )));
+        }
+        Ok(mats[k as usize].clone_ref(py))
+    }
+    /// Id of the material with this label.
+    fn index(&self, py: Python<'_>, label: &str) -> PyResult<usize> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.material_labels.iter().position(|l| l == label))
+            .ok_or_else(|| PyKeyError::new_err(format!("no material labelled '{label}'")))
+    }
+    fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let l: Vec<Py<PyAny>> = self
+            .h
+            .py_materials
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|m| m.clone_ref(py))
+            .collect();
+        Ok(PyList::new(py, l)?
+            .into_any()
+            .try_iter()?
+            .into_any()
+            .unbind())
+    }
+}
+
+/// `O.forces`.
+#[pyclass(name = "ForceContainer", module = "sudodem._core")]
+pub struct ForceContainer {
+    h: Arc<SceneHandle>,
+}
+
+fn check_id(id: i64, n: usize) -> PyResult<usize> {
+    if id < 0 || id as usize >= n {
+        return Err(PyIndexError::new_err(format!(
+            "body id {id} out of range (O has {n} bodies)"
+        )));
+    }
+    Ok(id as usize)
+}
+
+#[pymethods]
+impl ForceContainer {
+    /// Force on body `id` (of the last step).
+    fn f(&self, py: Python<'_>, id: i64) -> PyResult<Py<PyAny>> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            s.forces.resize(s.bodies.len());
+            <D as DimPy>::v_to_py(py, &s.forces.fb[k].0)
+        })
+    }
+    /// Torque on body `id` (of the last step).
+    fn t(&self, py: Python<'_>, id: i64) -> PyResult<Py<PyAny>> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            s.forces.resize(s.bodies.len());
+            <D as DimPy>::a_to_py(py, &s.forces.fb[k].1)
+        })
+    }
+    /// Add a force to body `id` for this step (or every step if `permanent`).
+    #[pyo3(name = "addF", signature = (id, f, permanent = false))]
+    fn add_f(
+        &self,
+        py: Python<'_>,
+        id: i64,
+        f: &Bound<'_, PyAny>,
+        permanent: bool,
+    ) -> PyResult<()> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            let v = <D as DimPy>::v_from_py(f, "force")?;
+            s.forces.resize(s.bodies.len());
+            s.forces.add_force(k, v, permanent);
+            Ok(())
+        })
+    }
+    /// Add a torque to body `id` for this step (or every step if `permanent`).
+    #[pyo3(name = "addT", signature = (id, t, permanent = false))]
+    fn add_t(
+        &self,
+        py: Python<'_>,
+        id: i64,
+        t: &Bound<'_, PyAny>,
+        permanent: bool,
+    ) -> PyResult<()> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            let v = <D as DimPy>::a_from_py(t, "torque")?;
+            s.forces.resize(s.bodies.len());
+            s.forces.add_torque(k, v, permanent);
+            Ok(())
+        })
+    }
+    /// Permanent force of body `id`.
+    #[pyo3(name = "permF")]
+    fn perm_f(&self, py: Python<'_>, id: i64) -> PyResult<Py<PyAny>> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            s.forces.resize(s.bodies.len());
+            <D as DimPy>::v_to_py(py, &s.forces.perm[k].0)
+        })
+    }
+    /// Permanent torque of body `id`.
+    #[pyo3(name = "permT")]
+    fn perm_t(&self, py: Python<'_>, id: i64) -> PyResult<Py<PyAny>> {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let k = check_id(id, s.bodies.len())?;
+            s.forces.resize(s.bodies.len());
+            <D as DimPy>::a_to_py(py, &s.forces.perm[k].1)
+        })
+    }
+    /// Forces on all bodies as an (N, dim) array.
+    #[pyo3(name = "forceArray")]
+    fn force_array(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        let (n, d, data) = crate::with_scene!(&mut *self.h.lock(py), s, D => {
+            s.forces.resize(s.bodies.len());
+            (s.bodies.len(), D::N, s.forces.fb.iter().flat_map(|x| x.0.to_vec()).collect::<Vec<f64>>())
+        });
+        Array2::from_shape_vec((n, d), data)
+            .unwrap()
+            .into_pyarray(py)
+            .unbind()
+    }
+}
+
+/// `O.interactions`.
+#[pyclass(name = "InteractionContainer", module = "sudodem._core")]
+pub struct InteractionContainer {
+    h: Arc<SceneHandle>,
+}
+
+/// One interaction (a view on the pair `(id1, id2)`).
+#[pyclass(name = "Interaction", module = "sudodem._core")]
+pub struct PyInteraction {
+    h: Arc<SceneHandle>,
+    a: u32,
+    b: u32,
+}
+
+fn real_pairs(g: &mut AnyScene, filter: Option<u32>) -> Vec<(u32, u32)> {
+    crate::with_scene!(g, s, D => s.interactions.list.iter()
+        .filter(|i| i.is_real() && filter.is_none_or(|id| i.id1 == id || i.id2 == id))
+        .map(|i| (i.id1, i.id2)).collect())
+}
+
+#[pymethods]
+impl InteractionContainer {
+    fn __len__(&self, py: Python<'_>) -> usize {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.interactions.len())
+    }
+    /// Number of real (touching) interactions.
+    #[pyo3(name = "countReal")]
+    fn count_real(&self, py: Python<'_>) -> usize {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.interactions.count_real())
+    }
+    fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyTuple>) -> PyResult<PyInteraction> {
+        let (a, b): (u32, u32) = key.extract()?;
+        let found = crate::with_scene!(&mut *self.h.lock(py), s, D => s.interactions.get(a, b).map(|i| (i.id1, i.id2)));
+        let (a, b) = found.ok_or_else(|| {
+            PyIndexError::new_err(format!("no interaction between #{a} and #{b}"))
+        })?;
+        Ok(PyInteraction {
+            h: self.h.clone(),
+            a,
+            b,
+        })
+    }
+    fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let pairs = real_pairs(&mut self.h.lock(py), None);
+        let l: Vec<PyInteraction> = pairs
+            .into_iter()
+            .map(|(a, b)| PyInteraction {
+                h: self.h.clone(),
+                a,
+                b,
+            })
+            .collect();
+        Ok(PyList::new(py, l)?
+            .into_any()
+            .try_iter()?
+            .into_any()
+            .unbind())
+    }
+    /// Real interactions of body `id`.
+    #[pyo3(name = "withBody")]
+    fn with_body(&self, py: Python<'_>, id: u32) -> Vec<PyInteraction> {
+        real_pairs(&mut self.h.lock(py), Some(id))
+            .into_iter()
+            .map(|(a, b)| PyInteraction {
+                h: self.h.clone(),
+                a,
+                b,
+            })
+            .collect()
+    }
+    /// Remove the interaction of a pair.
+    fn erase(&self, py: Python<'_>, id1: u32, id2: u32) -> bool {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.interactions.erase(id1, id2))
+    }
+    /// Remove all interactions (the collider re-creates the potential ones).
+    fn clear(&self, py: Python<'_>) {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => {
+            s.interactions.clear();
+            s.bodies_changed();
+        })
+    }
+}
+
+macro_rules! inter_get {
+    ($slf:expr, $py:expr, $i:ident, $D:ident => $body:expr) => {{
+        let mut g = $slf.h.lock($py);
+        crate::with_scene!(&mut *g, s, $D => {
+            let $i = s.interactions.get($slf.a, $slf.b).ok_or_else(|| PyValueError::new_err(format!("the interaction #{}–#{} no longer exists", $slf.a, $slf.b)))?;
+            $body
+        })
+    }};
+}
+
+#[pymethods]
+impl PyInteraction {
+    /// First body.
+    #[getter]
+    fn id1(&self) -> u32 {
+        self.a
+    }
+    /// Second body.
+    #[getter]
+    fn id2(&self) -> u32 {
+        self.b
+    }
+    /// Touching?
+    #[getter]
+    #[pyo3(name = "isReal")]
+    fn is_real(&self, py: Python<'_>) -> PyResult<bool> {
+        inter_get!(self, py, i, D => Ok(i.is_real()))
+    }
+    /// Iteration when the contact formed.
+    #[getter]
+    #[pyo3(name = "iterMadeReal")]
+    fn iter_made_real(&self, py: Python<'_>) -> PyResult<i64> {
+        inter_get!(self, py, i, D => Ok(i.iter_made_real))
+    }
+    /// Contact geometry (`ScGeom`), None if not touching.
+    #[getter]
+    fn geom(&self, py: Python<'_>) -> PyResult<Option<ScGeom>> {
+        let real = self.is_real(py)?;
+        Ok(real.then(|| ScGeom {
+            h: self.h.clone(),
+            a: self.a,
+            b: self.b,
+        }))
+    }
+    /// Contact physics (`FrictPhys`), None if not touching.
+    #[getter]
+    fn phys(&self, py: Python<'_>) -> PyResult<Option<FrictPhys>> {
+        let real = self.is_real(py)?;
+        Ok(real.then(|| FrictPhys {
+            h: self.h.clone(),
+            a: self.a,
+            b: self.b,
+        }))
+    }
+    fn __repr__(&self) -> String {
+        format!("<Interaction #{}+#{}>", self.a, self.b)
+    }
+}
+
+/// Contact geometry of a sphere-like contact (`ScGeom`).
+#[pyclass(name = "ScGeom", module = "sudodem._core")]
+pub struct ScGeom {
+    h: Arc<SceneHandle>,
+    a: u32,
+    b: u32,
+}
+/// Contact physics (`FrictPhys` / `RolFrictPhys`).
+#[pyclass(name = "FrictPhys", module = "sudodem._core")]
+pub struct FrictPhys {
+    h: Arc<SceneHandle>,
+    a: u32,
+    b: u32,
+}
+
+const GEOM_ATTRS: &[&str] = &[
+    "penetrationDepth",
+    "PenetrationDepth",
+    "normal",
+    "contactPoint",
+    "point1",
+    "point2",
+    "shearInc",
+    "refR1",
+    "refR2",
+];
+const PHYS_ATTRS: &[&str] = &[
+    "kn",
+    "ks",
+    "tangensOfFrictionAngle",
+    "betan",
+    "betas",
+    "normalForce",
+    "shearForce",
+    "normalViscous",
+    "shearViscous",
+    "moment_bending",
+    "moment_twist",
+    "kr",
+    "ktw",
+];
+
+fn geom_get<D: DimPy>(
+    py: Python<'_>,
+    g: &crate::interaction::ContactGeom<D>,
+    name: &str,
+) -> PyResult<Option<Py<PyAny>>> {
+    let f = |x: f64| -> PyResult<Py<PyAny>> { Ok(x.into_pyobject(py)?.into_any().unbind()) };
+    Ok(Some(match name {
+        "penetrationDepth" | "PenetrationDepth" => f(g.depth)?,
+        "normal" => D::v_to_py(py, &g.normal)?,
+        "contactPoint" => D::v_to_py(py, &g.contact_point)?,
+        "point1" => D::v_to_py(py, &g.point1)?,
+        "point2" => D::v_to_py(py, &g.point2)?,
+        "shearInc" => D::v_to_py(py, &g.shear_inc)?,
+        "refR1" => f(g.radii[0])?,
+        "refR2" => f(g.radii[1])?,
+        _ => return Ok(None),
+    }))
+}
+
+fn phys_get<D: DimPy>(
+    py: Python<'_>,
+    p: &crate::interaction::ContactPhys<D>,
+    name: &str,
+) -> PyResult<Option<Py<PyAny>>> {
+    let f = |x: f64| -> PyResult<Py<PyAny>> { Ok(x.into_pyobject(py)?.into_any().unbind()) };
+    Ok(Some(match name {
+        "kn" => f(p.kn)?,
+        "ks" => f(p.ks)?,
+        "tangensOfFrictionAngle" => f(p.tan_phi)?,
+        "betan" => f(p.betan)?,
+        "betas" => f(p.betas)?,
+        "normalForce" => D::v_to_py(py, &p.normal_force)?,
+        "shearForce" => D::v_to_py(py, &p.shear_force)?,
+        "normalViscous" => D::v_to_py(py, &p.normal_viscous)?,
+        "shearViscous" => D::v_to_py(py, &p.shear_viscous)?,
+        "moment_bending" => D::a_to_py(py, &p.moment_bending)?,
+        "moment_twist" => D::a_to_py(py, &p.moment_twist)?,
+        "kr" => f(p.rolling.as_ref().map(|r| r.kr).unwrap_or(0.0))?,
+        "ktw" => f(p.rolling.as_ref().map(|r| r.ktw).unwrap_or(0.0))?,
+        _ => return Ok(None),
+    }))
+}
+
+#[pymethods]
+impl ScGeom {
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        inter_get!(self, py, i, D => {
+            let g = i.geom.as_ref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            geom_get::<D>(py, g, name)
+        })?
+        .ok_or_else(|| pyo3::exceptions::PyAttributeError::new_err(format!("ScGeom has no attribute '{name}' (has: {})", GEOM_ATTRS.join(", "))))
+    }
+    fn __dir__(&self) -> Vec<&'static str> {
+        GEOM_ATTRS.to_vec()
+    }
+}
+
+#[pymethods]
+impl FrictPhys {
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        inter_get!(self, py, i, D => {
+            let p = i.phys.as_ref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            phys_get::<D>(py, p, name)
+        })?
+        .ok_or_else(|| pyo3::exceptions::PyAttributeError::new_err(format!("FrictPhys has no attribute '{name}' (has: {})", PHYS_ATTRS.join(", "))))
+    }
+    fn __dir__(&self) -> Vec<&'static str> {
+        PHYS_ATTRS.to_vec()
+    }
+    /// Only `tangensOfFrictionAngle` can be changed (SudoDEM scripts raise friction of existing contacts).
+    fn __setattr__(&self, py: Python<'_>, name: &str, v: f64) -> PyResult<()> {
+        if name != "tangensOfFrictionAngle" {
+            return Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "FrictPhys.{name} is read-only"
+            )));
+        }
+        let v = finite(v, "tangensOfFrictionAngle")?;
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let i = s.interactions.get_mut(self.a, self.b).ok_or_else(|| PyValueError::new_err("the interaction no longer exists"))?;
+            if let Some(p) = i.phys.as_mut() { p.tan_phi = v; }
+            Ok(())
+        })
+    }
+}
+
+// ---------------------------------------------------------------- body constructors
+
+fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let pm = m.cast::<PyMaterial>().map_err(|_| {
+        PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m)))
+    })?;
+    pm.borrow().with(py, |m, _| Ok(m.density()))
+}
+
+/// A sphere body (not yet in the scene): `_sphere(center, radius, material, ...)`.
+#[pyfunction]
+#[pyo3(signature = (center, radius, material, dynamic = None, fixed = false, mask = 1, color = None))]
+pub fn _sphere(
+    py: Python<'_>,
+    center: &Bound<'_, PyAny>,
+    radius: f64,
+    material: &Bound<'_, PyAny>,
+    dynamic: Option<bool>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    let c = extract_arr::<3>(center, "center")?;
+    let rho = mat_density(py, material)?;
+    let shape = crate::shape::Sphere::new(radius).map_err(sim_err)?;
+    let m = rho * shape.volume();
+    let st = crate::body::State::<D3> {
+        pos: c.into(),
+        mass: m,
+        inertia: nalgebra::Vector3::repeat(shape.sphere_inertia(m)),
+        ..Default::default()
+    };
+    let mut b = crate::body::Body::new(crate::shape::Shape3::Sphere(shape), 0, st);
+    finish_body(&mut b, dynamic, fixed, mask, color);
+    Ok(PyBody {
+        inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))),
+    })
+}
+
+/// A disk body, 2D (not yet in the scene).
+#[pyfunction]
+#[pyo3(signature = (center, radius, material, z_dim = 1.0, dynamic = None, fixed = false, mask = 1, color = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _disk(
+    py: Python<'_>,
+    center: &Bound<'_, PyAny>,
+    radius: f64,
+    material: &Bound<'_, PyAny>,
+    z_dim: f64,
+    dynamic: Option<bool>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    let c = extract_arr::<2>(center, "center")?;
+    if !(z_dim.is_finite() && z_dim > 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "z_dim = {z_dim} is out of range: must be a finite number > 0"
+        )));
+    }
+    let rho = mat_density(py, material)?;
+    let shape = crate::shape::Sphere::new(radius).map_err(sim_err)?;
+    let m = rho * shape.area() * z_dim;
+    let st = crate::body::State::<D2> {
+        pos: c.into(),
+        mass: m,
+        inertia: shape.disk_inertia(m),
+        ..Default::default()
+    };
+    let mut b = crate::body::Body::new(crate::shape::Shape2::Disk(shape), 0, st);
+    finish_body(&mut b, dynamic, fixed, mask, color);
+    Ok(PyBody {
+        inner: std::sync::Mutex::new(BodyInner::Own2(b, Some(material.clone().unbind()))),
+    })
+}
+
+/// A wall body (not yet in the scene); `dim` is 2 or 3.
+#[pyfunction]
+#[pyo3(signature = (position, axis, sense, material, dim = 3, mask = 1, color = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _wall(
+    position: &Bound<'_, PyAny>,
+    axis: i64,
+    sense: i64,
+    material: &Bound<'_, PyAny>,
+    dim: usize,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    if !(0..dim as i64).contains(&axis) {
+        return Err(PyValueError::new_err(format!(
+            "axis = {axis} is out of range: must be 0..{} ({dim}D)",
+            dim - 1
+        )));
+    }
+    if !(-1..=1).contains(&sense) {
+        return Err(PyValueError::new_err(format!(
+            "sense = {sense} is out of range: must be -1, 0 or 1"
+        )));
+    }
+    let p: f64 = match position.extract::<f64>() {
+        Ok(x) => x,
+        Err(_) => {
+            if dim == 3 {
+                extract_arr::<3>(position, "position")?[axis as usize]
+            } else {
+                extract_arr::<2>(position, "position")?[axis as usize]
+            }
+        }
+    };
+    finite(p, "position")?;
+    let inner = if dim == 3 {
+        let mut b = crate::utils::wall3(p, axis as usize, sense as i32, 0).map_err(sim_err)?;
+        finish_body(&mut b, Some(false), true, mask, color);
+        BodyInner::Own3(b, Some(material.clone().unbind()))
+    } else {
+        let mut b = crate::utils::wall2(p, axis as usize, sense as i32, 0).map_err(sim_err)?;
+        finish_body(&mut b, Some(false), true, mask, color);
+        BodyInner::Own2(b, Some(material.clone().unbind()))
+    };
+    Ok(PyBody {
+        inner: std::sync::Mutex::new(inner),
+    })
+}
+
+fn gravity_of<D: Dim>(s: &Scene<D>) -> <D as Dim>::V {
+    for e in &s.engines {
+        if let crate::engine::Engine::Newton(n) = &e.engine {
+            return <D as Dim>::V::from_slice(&n.gravity[..D::N]);
+        }
+    }
+    <D as Dim>::V::zero()
+}
+
+/// Unbalanced force of the scene of dimension `dim` (see `Scene::unbalanced_force`).
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _unbalanced_force(py: Python<'_>, dim: usize) -> f64 {
+    let h = global(dim);
+    let mut g = h.lock(py);
+    crate::with_scene!(&mut *g, s, D => { let gv = gravity_of(s); s.unbalanced_force(&gv) })
+}
+
+/// Kinetic energy of the scene of dimension `dim`.
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _kinetic_energy(py: Python<'_>, dim: usize) -> f64 {
+    let h = global(dim);
+    let mut g = h.lock(py);
+    crate::with_scene!(&mut *g, s, D => s.kinetic_energy())
+}
+
+/// Use `n` worker threads.
+#[pyfunction]
+#[pyo3(name = "setNumThreads")]
+pub fn set_num_threads(n: i64) -> PyResult<()> {
+    if n < 1 {
+        return Err(PyValueError::new_err(format!(
+            "n = {n} is out of range: must be >= 1"
+        )));
+    }
+    crate::parallel::set_num_threads(n as usize);
+    Ok(())
+}
