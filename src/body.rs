@@ -71,12 +71,7 @@ impl<D: Dim> State<D> {
     }
     /// The `blockedDOFs` string.
     pub fn blocked_string(&self) -> String {
-        D::DOF_LETTERS
-            .chars()
-            .enumerate()
-            .filter(|(i, _)| self.blocked & (1 << i) != 0)
-            .map(|(_, c)| c)
-            .collect()
+        D::DOF_LETTERS.chars().enumerate().filter(|(i, _)| self.blocked & (1 << i) != 0).map(|(_, c)| c).collect()
     }
     /// Is translation along axis `i` blocked?
     #[inline]
@@ -125,15 +120,6 @@ pub struct Body<D: Dim> {
 impl<D: Dim> Body<D> {
     /// A dynamic, bounded body of mask 1 with the given shape, material and state.
     pub fn new(shape: D::Shape, material: usize, state: State<D>) -> Self {
-        Body {
-            id: usize::MAX,
-            shape,
-            material,
-            state,
-            dynamic: true,
-            bounded: true,
-            aspherical: false,
-            mask: 1,
-        }
+        Body { id: usize::MAX, shape, material, state, dynamic: true, bounded: true, aspherical: false, mask: 1 }
     }
 }

@@ -7,11 +7,7 @@ use thiserror::Error;
 pub enum SimError {
     /// An argument outside its allowed range: names the argument and the range.
     #[error("{name} = {value} is out of range: {allowed}")]
-    OutOfRange {
-        name: String,
-        value: String,
-        allowed: String,
-    },
+    OutOfRange { name: String, value: String, allowed: String },
     /// A pair of shapes occurs in the scene but no geometry functor handles it.
     #[error("no Ig2 functor for the shape pair ({0}, {1}) of bodies #{2} and #{3}: add {4} to the InteractionLoop")]
     MissingGeomFunctor(String, String, usize, usize, String),
@@ -38,11 +34,7 @@ pub enum SimError {
 impl SimError {
     /// Shorthand for [`SimError::OutOfRange`].
     pub fn range(name: &str, value: impl std::fmt::Display, allowed: &str) -> Self {
-        SimError::OutOfRange {
-            name: name.into(),
-            value: value.to_string(),
-            allowed: allowed.into(),
-        }
+        SimError::OutOfRange { name: name.into(), value: value.to_string(), allowed: allowed.into() }
     }
 }
 
@@ -69,10 +61,6 @@ pub fn check_finite(name: &str, x: f64) -> Result<(), SimError> {
     if x.is_finite() {
         Ok(())
     } else {
-        Err(SimError::range(
-            name,
-            x,
-            "must be finite (not NaN or infinite)",
-        ))
+        Err(SimError::range(name, x, "must be finite (not NaN or infinite)"))
     }
 }

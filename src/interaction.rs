@@ -21,16 +21,21 @@ pub struct ContactGeom<D: Dim> {
     pub point2: D::V,
     /// Tangential relative displacement of this step (body 2 relative to body 1).
     pub shear_inc: D::V,
+    /// Radii of the two bodies for the rolling law (a wall takes the other body's radius).
+    pub radii: [Real; 2],
+}
+
+/// Per-step kinematics of a contact that the law needs but that is not kept.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactKinematics<D: Dim> {
     /// Relative velocity of body 2 w.r.t. body 1 at the contact point.
     pub rel_vel: D::V,
-    /// Normal of the previous step (equal to `normal` for a new contact).
+    /// Normal of the previous step (equal to the normal for a new contact).
     pub prev_normal: D::V,
-    /// Twist angle of this step about the normal (mean spin × dt), for the frame rotation.
+    /// Twist angle of this step about the normal (mean spin × dt).
     pub twist_angle: Real,
     /// Relative rotation increment of body 2 w.r.t. body 1 in this step.
     pub rel_rot: D::A,
-    /// Radii of the two bodies for the rolling law (a wall takes the other body's radius).
-    pub radii: [Real; 2],
 }
 
 /// Rolling/twisting resistance parameters of a contact (Eq. 5).
@@ -80,14 +85,7 @@ pub struct ContactPhys<D: Dim> {
 
 impl<D: Dim> ContactPhys<D> {
     /// Physics with the given parameters and zero forces.
-    pub fn new(
-        kn: Real,
-        ks: Real,
-        tan_phi: Real,
-        betan: Real,
-        betas: Real,
-        rolling: Option<RollingParams>,
-    ) -> Self {
+    pub fn new(kn: Real, ks: Real, tan_phi: Real, betan: Real, betas: Real, rolling: Option<RollingParams>) -> Self {
         ContactPhys {
             kn,
             ks,
@@ -106,19 +104,15 @@ impl<D: Dim> ContactPhys<D> {
     }
 }
 
-/// A pair of bodies whose enlarged boxes overlap; real when `geom` and `phys` are set.
+/// A touching contact: geometry, physics and the forces of the last step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Interaction<D: Dim> {
-    /// First body (the wall for wall–particle pairs).
-    pub id1: u32,
-    /// Second body.
-    pub id2: u32,
-    /// Geometry, while touching.
-    pub geom: Option<ContactGeom<D>>,
-    /// Physics, while touching.
-    pub phys: Option<ContactPhys<D>>,
-    /// Iteration at which the contact became real (-1: not real).
+pub struct Contact<D: Dim> {
+    /// Geometry.
+    pub geom: ContactGeom<D>,
+    /// Physics.
+    pub phys: ContactPhys<D>,
+    /// Iteration at which the contact formed.
     pub iter_made_real: i64,
     /// Total force on body 2 (body 1 gets the opposite).
     pub force: D::V,
@@ -128,32 +122,40 @@ pub struct Interaction<D: Dim> {
     pub torque2: D::A,
 }
 
+/// A pair of bodies whose enlarged boxes overlap; real when it holds a contact. Kept small
+/// (16 bytes) because the narrow phase sweeps every potential pair at every step.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Interaction<D: Dim> {
+    /// First body (the wall for wall–particle pairs).
+    pub id1: u32,
+    /// Second body.
+    pub id2: u32,
+    /// The contact, while touching.
+    pub contact: Option<Box<Contact<D>>>,
+}
+
 impl<D: Dim> Interaction<D> {
     /// A potential interaction.
     pub fn new(id1: u32, id2: u32) -> Self {
-        Interaction {
-            id1,
-            id2,
-            geom: None,
-            phys: None,
-            iter_made_real: -1,
-            force: D::V::zero(),
-            torque1: D::A::zero(),
-            torque2: D::A::zero(),
-        }
+        Interaction { id1, id2, contact: None }
     }
-    /// Touching (geometry and physics present)?
+    /// Touching?
+    #[inline]
     pub fn is_real(&self) -> bool {
-        self.geom.is_some() && self.phys.is_some()
+        self.contact.is_some()
+    }
+    /// Geometry, while touching.
+    pub fn geom(&self) -> Option<&ContactGeom<D>> {
+        self.contact.as_ref().map(|c| &c.geom)
+    }
+    /// Physics, while touching.
+    pub fn phys(&self) -> Option<&ContactPhys<D>> {
+        self.contact.as_ref().map(|c| &c.phys)
     }
     /// Forget the contact (it stays a potential interaction).
     pub fn reset(&mut self) {
-        self.geom = None;
-        self.phys = None;
-        self.iter_made_real = -1;
-        self.force = D::V::zero();
-        self.torque1 = D::A::zero();
-        self.torque2 = D::A::zero();
+        self.contact = None;
     }
 }
 
@@ -167,34 +169,18 @@ pub fn pair_key(a: u32, b: u32) -> (u32, u32) {
     }
 }
 
-/// The interaction container: a dense vector, a pair index, and a per-body adjacency (CSR)
-/// used for the deterministic force assembly.
+/// The interaction container: a dense vector (deterministic order) and a pair index.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Interactions<D: Dim> {
     /// The interactions, in a deterministic order.
     pub list: Vec<Interaction<D>>,
     index: FxHashMap<(u32, u32), u32>,
-    #[serde(skip)]
-    adj_start: Vec<u32>,
-    #[serde(skip)]
-    adj: Vec<u32>,
-    #[serde(skip)]
-    adj_dirty: bool,
-    #[serde(skip)]
-    adj_nbodies: usize,
 }
 
 impl<D: Dim> Default for Interactions<D> {
     fn default() -> Self {
-        Interactions {
-            list: vec![],
-            index: FxHashMap::default(),
-            adj_start: vec![],
-            adj: vec![],
-            adj_dirty: true,
-            adj_nbodies: 0,
-        }
+        Interactions { list: vec![], index: FxHashMap::default() }
     }
 }
 
@@ -231,7 +217,6 @@ impl<D: Dim> Interactions<D> {
         }
         self.index.insert(k, self.list.len() as u32);
         self.list.push(Interaction::new(id1, id2));
-        self.adj_dirty = true;
         true
     }
     /// Remove the interaction of a pair (if any).
@@ -245,66 +230,23 @@ impl<D: Dim> Interactions<D> {
             let moved = &self.list[i];
             self.index.insert(pair_key(moved.id1, moved.id2), i as u32);
         }
-        self.adj_dirty = true;
         true
     }
     /// Remove everything.
     pub fn clear(&mut self) {
         self.list.clear();
         self.index.clear();
-        self.adj_dirty = true;
     }
     /// Remove every interaction touching body `id`.
     pub fn erase_body(&mut self, id: u32) {
-        let pairs: Vec<(u32, u32)> = self
-            .list
-            .iter()
-            .filter(|i| i.id1 == id || i.id2 == id)
-            .map(|i| (i.id1, i.id2))
-            .collect();
+        let pairs: Vec<(u32, u32)> =
+            self.list.iter().filter(|i| i.id1 == id || i.id2 == id).map(|i| (i.id1, i.id2)).collect();
         for (a, b) in pairs {
             self.erase(a, b);
         }
     }
     /// Rebuild the pair index after deserialisation.
     pub fn rebuild_index(&mut self) {
-        self.index = self
-            .list
-            .iter()
-            .enumerate()
-            .map(|(k, i)| (pair_key(i.id1, i.id2), k as u32))
-            .collect();
-        self.adj_dirty = true;
-    }
-
-    /// Per-body adjacency: for body `b`, entries `adj[adj_start[b]..adj_start[b+1]]`, each
-    /// `2·k + side` with k the interaction index and side 0 (body is id1) or 1 (id2), in
-    /// increasing k — a fixed summation order whatever the number of threads.
-    pub fn adjacency(&mut self, nbodies: usize) -> (&[u32], &[u32], &[Interaction<D>]) {
-        if self.adj_dirty || self.adj_nbodies != nbodies || self.adj_start.len() != nbodies + 1 {
-            let mut count = vec![0u32; nbodies + 1];
-            for i in &self.list {
-                count[i.id1 as usize + 1] += 1;
-                count[i.id2 as usize + 1] += 1;
-            }
-            for b in 0..nbodies {
-                count[b + 1] += count[b];
-            }
-            let mut fill = count.clone();
-            let mut adj = vec![0u32; 2 * self.list.len()];
-            for (k, i) in self.list.iter().enumerate() {
-                let a = i.id1 as usize;
-                adj[fill[a] as usize] = 2 * k as u32;
-                fill[a] += 1;
-                let b = i.id2 as usize;
-                adj[fill[b] as usize] = 2 * k as u32 + 1;
-                fill[b] += 1;
-            }
-            self.adj_start = count;
-            self.adj = adj;
-            self.adj_dirty = false;
-            self.adj_nbodies = nbodies;
-        }
-        (&self.adj_start, &self.adj, &self.list)
+        self.index = self.list.iter().enumerate().map(|(k, i)| (pair_key(i.id1, i.id2), k as u32)).collect();
     }
 }

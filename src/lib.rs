@@ -30,9 +30,7 @@ pub mod python;
 /// The names most programs need.
 pub mod prelude {
     pub use crate::body::{Body, State};
-    pub use crate::engine::{
-        Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule,
-    };
+    pub use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
     pub use crate::error::SimError;
     pub use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
     pub use crate::material::{FrictMat, Material, RolFrictMat};

@@ -24,14 +24,7 @@ pub struct FrictMat {
 
 impl Default for FrictMat {
     fn default() -> Self {
-        FrictMat {
-            young: 1e9,
-            poisson: 0.25,
-            friction_angle: 0.5,
-            density: 1000.0,
-            betan: 0.0,
-            betas: 0.0,
-        }
+        FrictMat { young: 1e9, poisson: 0.25, friction_angle: 0.5, density: 1000.0, betan: 0.0, betas: 0.0 }
     }
 }
 
@@ -136,14 +129,8 @@ impl Material {
         check_positive("density", f.density)?;
         check_nonneg("young", f.young)?;
         check_nonneg("poisson", f.poisson)?;
-        if !(f.friction_angle.is_finite()
-            && (0.0..std::f64::consts::FRAC_PI_2).contains(&f.friction_angle))
-        {
-            return Err(SimError::range(
-                "frictionAngle",
-                f.friction_angle,
-                "must be in [0, pi/2) rad",
-            ));
+        if !(f.friction_angle.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&f.friction_angle)) {
+            return Err(SimError::range("frictionAngle", f.friction_angle, "must be in [0, pi/2) rad"));
         }
         for (n, b) in [("betan", f.betan), ("betas", f.betas)] {
             if !(b.is_finite() && (0.0..1.0).contains(&b)) {

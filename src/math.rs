@@ -189,13 +189,7 @@ pub trait Dim: 'static + Copy + Clone + Debug + Default + Send + Sync + PartialE
     /// by the torque, then the torque-free motion is integrated by the symmetric splitting into
     /// exact rotations about the principal axes (1,2,3,2,1), which conserves |L| exactly and
     /// the kinetic energy up to a bounded O(dt²) error.
-    fn aspherical_rotation(
-        q: &Self::R,
-        w: &Self::A,
-        inertia: &Self::A,
-        t: &Self::A,
-        dt: Real,
-    ) -> (Self::R, Self::A);
+    fn aspherical_rotation(q: &Self::R, w: &Self::A, inertia: &Self::A, t: &Self::A, dt: Real) -> (Self::R, Self::A);
     /// Component of an angular quantity about the normal `n` (twist), as an angular quantity.
     fn ang_along(a: &Self::A, n: &Self::V) -> Self::A;
     /// Carry an angular quantity attached to a contact frame from normal `n_old` to `n`.
@@ -255,8 +249,18 @@ impl Dim for D3 {
     }
     fn integrate_rotation(q: &Quat, w: &Vec3, dt: Real) -> Quat {
         let rv = w * dt;
-        if rv.norm_squared() == 0.0 {
+        let th2 = rv.norm_squared();
+        if th2 == 0.0 {
             return *q;
+        }
+        if th2 < 1e-6 {
+            // exp of the rotation vector by its Taylor series (exact to round-off for |θ| < 1e-3):
+            // (cos θ/2, sin(θ/2)/θ · θ-vector).
+            let x2 = 0.25 * th2;
+            let c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+            let s = 0.5 * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
+            let dq = nalgebra::Quaternion::new(c, s * rv.x, s * rv.y, s * rv.z);
+            return Quat::new_normalize(dq * q.into_inner());
         }
         Quat::from_scaled_axis(rv) * q
     }
@@ -264,18 +268,20 @@ impl Dim for D3 {
         q.renormalize();
     }
     fn rotate_tangential(t: &Vec3, n_old: &Vec3, n: &Vec3, twist_angle: Real) -> Vec3 {
-        // Rodrigues rotation taking n_old onto n (axis n_old × n), then the twist about n.
+        // Rotation taking n_old onto n, then the (small) twist about n; the result is put back
+        // in the tangent plane with its magnitude kept.
+        let mag2 = t.norm_squared();
+        if mag2 == 0.0 {
+            return *t;
+        }
         let mut r = rotate_between(t, n_old, n);
         if twist_angle != 0.0 {
-            let (s, c) = twist_angle.sin_cos();
-            r = r * c + n.cross(&r) * s + n * (n.dot(&r) * (1.0 - c));
+            r += n.cross(&r) * twist_angle;
         }
-        // Remove round-off leakage out of the tangent plane, keeping the magnitude.
-        let mag = r.norm();
         let rt = r - n * n.dot(&r);
-        let m2 = rt.norm();
+        let m2 = rt.norm_squared();
         if m2 > 0.0 {
-            rt * (mag / m2)
+            rt * (mag2 / m2).sqrt()
         } else {
             rt
         }
@@ -310,16 +316,16 @@ impl Dim for D3 {
     }
 }
 
-/// Rotate `v` by the rotation of smallest angle that takes unit `a` onto unit `b` (Rodrigues).
+/// Rotate `v` by the rotation of smallest angle that takes unit `a` onto unit `b`
+/// (Rodrigues' formula with the unnormalised axis a × b: v c + (a×b)×v + (a×b)((a×b)·v)/(1+c)).
+#[inline]
 fn rotate_between(v: &Vec3, a: &Vec3, b: &Vec3) -> Vec3 {
     let axis = a.cross(b);
-    let s = axis.norm();
     let c = a.dot(b);
-    if s < 1e-300 {
+    if c <= -1.0 + 1e-12 {
         return *v;
     }
-    let k = axis / s;
-    v * c + k.cross(v) * s + k * (k.dot(v) * (1.0 - c))
+    v * c + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c))
 }
 
 impl Dim for D2 {

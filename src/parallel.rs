@@ -13,11 +13,7 @@ fn pool_lock() -> &'static RwLock<Arc<rayon::ThreadPool>> {
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
             .filter(|&n| n > 0)
-            .unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map(|n| n.get())
-                    .unwrap_or(1)
-            });
+            .unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
         RwLock::new(Arc::new(build(n)))
     })
 }
@@ -49,19 +45,11 @@ pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
 
 /// Parallel `for_each` over a mutable slice with index, serial below `threshold` items.
 #[inline]
-pub fn for_each_mut<T: Send>(
-    items: &mut [T],
-    threshold: usize,
-    f: impl Fn(usize, &mut T) + Sync + Send,
-) {
+pub fn for_each_mut<T: Send>(items: &mut [T], threshold: usize, f: impl Fn(usize, &mut T) + Sync + Send) {
     if items.len() < threshold || rayon::current_num_threads() == 1 {
         items.iter_mut().enumerate().for_each(|(i, x)| f(i, x));
     } else {
-        items
-            .par_iter_mut()
-            .with_min_len(64)
-            .enumerate()
-            .for_each(|(i, x)| f(i, x));
+        items.par_iter_mut().with_min_len(64).enumerate().for_each(|(i, x)| f(i, x));
     }
 }
 

@@ -25,11 +25,7 @@ pub struct Forces<D: Dim> {
 
 impl<D: Dim> Default for Forces<D> {
     fn default() -> Self {
-        Forces {
-            fb: vec![],
-            perm: vec![],
-            any_perm: false,
-        }
+        Forces { fb: vec![], perm: vec![], any_perm: false }
     }
 }
 
@@ -153,38 +149,23 @@ impl<D: Dim> Scene<D> {
     pub fn validate_body(&self, b: &Body<D>) -> Result<(), SimError> {
         let st = &b.state;
         if !(st.pos.is_finite() && st.vel.is_finite() && st.ang_vel.is_finite()) {
-            return Err(SimError::range(
-                "state",
-                "NaN/inf",
-                "position, velocity and angular velocity must be finite",
-            ));
+            return Err(SimError::range("state", "NaN/inf", "position, velocity and angular velocity must be finite"));
         }
         if b.material >= self.materials.len() {
             return Err(SimError::range(
                 "material",
                 b.material,
-                &format!(
-                    "must be the id of a material in O.materials (0..{})",
-                    self.materials.len() as i64 - 1
-                ),
+                &format!("must be the id of a material in O.materials (0..{})", self.materials.len() as i64 - 1),
             ));
         }
         if b.dynamic {
             if !(st.mass.is_finite() && st.mass > 0.0) {
-                return Err(SimError::range(
-                    "mass",
-                    st.mass,
-                    "a dynamic body needs a finite mass > 0",
-                ));
+                return Err(SimError::range("mass", st.mass, "a dynamic body needs a finite mass > 0"));
             }
             for k in 0..<D::A as Linear>::LEN {
                 let i = st.inertia.get(k);
                 if !(i.is_finite() && i > 0.0) {
-                    return Err(SimError::range(
-                        "inertia",
-                        i,
-                        "a dynamic body needs finite principal inertia > 0",
-                    ));
+                    return Err(SimError::range("inertia", i, "a dynamic body needs finite principal inertia > 0"));
                 }
             }
         }
@@ -219,11 +200,7 @@ impl<D: Dim> Scene<D> {
     /// Check what must hold before stepping.
     fn validate_run(&self) -> Result<(), SimError> {
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(SimError::range(
-                "O.dt",
-                self.dt,
-                "must be a finite number > 0",
-            ));
+            return Err(SimError::range("O.dt", self.dt, "must be a finite number > 0"));
         }
         Ok(())
     }
@@ -310,9 +287,7 @@ impl<D: Dim> Scene<D> {
                         self.forces.resize(self.bodies.len());
                         self.forces.reset();
                     }
-                    Engine::Collider(c) => {
-                        c.run(&self.bodies, &mut self.interactions, self.bodies_version)?
-                    }
+                    Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version)?,
                     Engine::InteractionLoop(l) => l.run(self)?,
                     Engine::Newton(n) => n.run(self)?,
                     Engine::External { schedule, .. } => {
@@ -347,20 +322,14 @@ impl<D: Dim> Scene<D> {
         let mut sum_f = 0.0;
         let mut nb = 0usize;
         for b in self.bodies.iter().filter(|b| b.dynamic) {
-            let f = self
-                .forces
-                .fb
-                .get(b.id)
-                .map(|x| x.0)
-                .unwrap_or(D::V::zero())
-                + *g * b.state.mass;
+            let f = self.forces.fb.get(b.id).map(|x| x.0).unwrap_or(D::V::zero()) + *g * b.state.mass;
             sum_f += f.norm();
             nb += 1;
         }
         let mut sum_c = 0.0;
         let mut nc = 0usize;
-        for i in self.interactions.list.iter().filter(|i| i.is_real()) {
-            sum_c += i.force.norm();
+        for c in self.interactions.list.iter().filter_map(|i| i.contact.as_ref()) {
+            sum_c += c.force.norm();
             nc += 1;
         }
         if nb == 0 || nc == 0 || sum_c == 0.0 {

@@ -7,12 +7,7 @@ use crate::scene::Scene;
 use crate::shape::{Shape2, Shape3, Sphere, Wall};
 
 /// A dynamic sphere at `center` of radius `radius`, material `mat` (mass from its density).
-pub fn sphere(
-    scene: &Scene<D3>,
-    center: [Real; 3],
-    radius: Real,
-    mat: usize,
-) -> Result<Body<D3>, SimError> {
+pub fn sphere(scene: &Scene<D3>, center: [Real; 3], radius: Real, mat: usize) -> Result<Body<D3>, SimError> {
     let s = Sphere::new(radius)?;
     for (i, c) in center.iter().enumerate() {
         check_finite(["center[0]", "center[1]", "center[2]"][i], *c)?;
@@ -29,13 +24,7 @@ pub fn sphere(
 }
 
 /// A dynamic disk at `center` of radius `radius` (mass = density · area · `z_dim`).
-pub fn disk(
-    scene: &Scene<D2>,
-    center: [Real; 2],
-    radius: Real,
-    z_dim: Real,
-    mat: usize,
-) -> Result<Body<D2>, SimError> {
+pub fn disk(scene: &Scene<D2>, center: [Real; 2], radius: Real, z_dim: Real, mat: usize) -> Result<Body<D2>, SimError> {
     let s = Sphere::new(radius)?;
     crate::error::check_positive("z_dim", z_dim)?;
     for (i, c) in center.iter().enumerate() {
@@ -43,23 +32,13 @@ pub fn disk(
     }
     let rho = material_density(scene.materials.get(mat).map(|m| m.density()), mat)?;
     let m = rho * s.area() * z_dim;
-    let state = State {
-        pos: <D2 as Dim>::V::from_slice(&center),
-        mass: m,
-        inertia: s.disk_inertia(m),
-        ..Default::default()
-    };
+    let state =
+        State { pos: <D2 as Dim>::V::from_slice(&center), mass: m, inertia: s.disk_inertia(m), ..Default::default() };
     Ok(Body::new(Shape2::Disk(s), mat, state))
 }
 
 fn material_density(d: Option<Real>, mat: usize) -> Result<Real, SimError> {
-    d.ok_or_else(|| {
-        SimError::range(
-            "material",
-            mat,
-            "must be the id of a material in O.materials",
-        )
-    })
+    d.ok_or_else(|| SimError::range("material", mat, "must be the id of a material in O.materials"))
 }
 
 /// An infinite wall (fixed, non-dynamic) at coordinate `position` along `axis`.
@@ -68,13 +47,7 @@ pub fn wall<D: Dim>(position: Real, axis: usize, sense: i32) -> Result<(Wall, St
     let w = Wall::new(axis, sense, D::N)?;
     let mut pos = D::V::zero();
     pos.set(axis, position);
-    Ok((
-        w,
-        State {
-            pos,
-            ..Default::default()
-        },
-    ))
+    Ok((w, State { pos, ..Default::default() }))
 }
 
 /// An infinite 3D wall body.

@@ -31,13 +31,7 @@ fn build() -> Scene<D3> {
         .add_material(Material::RolFrict(RolFrictMat {
             kn: 1e5,
             ks: 5e4,
-            frict: FrictMat {
-                friction_angle: 0.5,
-                density: 2500.0,
-                betan: 0.2,
-                betas: 0.1,
-                ..Default::default()
-            },
+            frict: FrictMat { friction_angle: 0.5, density: 2500.0, betan: 0.2, betas: 0.1, ..Default::default() },
             alpha_kr: 1.0,
             eta_roll: 0.5,
             ..Default::default()
@@ -46,15 +40,8 @@ fn build() -> Scene<D3> {
     let sp = 2.1 * R;
     let lx = NX as Real * sp + 0.2 * R;
     let ly = NY as Real * sp + 0.2 * R;
-    for (pos, axis, sense) in [
-        (0.0, 0, 1),
-        (lx, 0, -1),
-        (0.0, 1, 1),
-        (ly, 1, -1),
-        (0.0, 2, 1),
-    ] {
-        s.add_body(sudodem::utils::wall3(pos, axis, sense, mat).unwrap())
-            .unwrap();
+    for (pos, axis, sense) in [(0.0, 0, 1), (lx, 0, -1), (0.0, 1, 1), (ly, 1, -1), (0.0, 2, 1)] {
+        s.add_body(sudodem::utils::wall3(pos, axis, sense, mat).unwrap()).unwrap();
     }
     let mut rng = Rng(2024);
     for k in 0..NZ {
@@ -73,21 +60,13 @@ fn build() -> Scene<D3> {
         }
     }
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(
-        vec![BoundFunctor::Sphere, BoundFunctor::Wall],
-        -0.5,
-    )));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor::Sphere, BoundFunctor::Wall], -0.5)));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
         vec![PhysFunctor::RolFrict],
-        vec![LawFunctor::RollingResistance {
-            use_rolling_resistance: true,
-        }],
+        vec![LawFunctor::RollingResistance { use_rolling_resistance: true }],
     )));
-    s.add_engine(Engine::Newton(NewtonIntegrator::new(
-        0.2,
-        [0.0, 0.0, -9.81],
-    )));
+    s.add_engine(Engine::Newton(NewtonIntegrator::new(0.2, [0.0, 0.0, -9.81])));
     s.dt = 2e-5;
     s
 }
@@ -106,13 +85,10 @@ fn fingerprint(s: &Scene<D3>) -> Vec<u64> {
     }
     for i in &s.interactions.list {
         v.push(((i.id1 as u64) << 32) | i.id2 as u64);
-        for x in i
-            .force
-            .iter()
-            .chain(i.torque1.iter())
-            .chain(i.torque2.iter())
-        {
-            v.push(x.to_bits());
+        if let Some(c) = &i.contact {
+            for x in c.force.iter().chain(c.torque1.iter()).chain(c.torque2.iter()) {
+                v.push(x.to_bits());
+            }
         }
     }
     v
@@ -144,14 +120,7 @@ fn run(threads: usize, steps: u64) -> RunResult {
             .iter()
             .map(|b| {
                 let (p, v) = (b.state.pos, b.state.vel);
-                [
-                    p.x.to_bits(),
-                    p.y.to_bits(),
-                    p.z.to_bits(),
-                    v.x.to_bits(),
-                    v.y.to_bits(),
-                    v.z.to_bits(),
-                ]
+                [p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
             })
             .collect(),
         n_inter: s.interactions.len(),
@@ -165,24 +134,13 @@ fn one_and_two_threads_bit_identical() {
     let a = run(1, steps);
     let b = run(2, steps);
     assert!(a.pos_vel.len() >= 2000);
-    assert!(
-        a.n_inter >= 512,
-        "too few interactions ({}) for the parallel path",
-        a.n_inter
-    );
+    assert!(a.n_inter >= 512, "too few interactions ({}) for the parallel path", a.n_inter);
     assert!(a.n_real >= 100, "too few real contacts ({})", a.n_real);
     assert_eq!(a.n_inter, b.n_inter);
     assert_eq!(a.n_real, b.n_real);
     let diff = a.pos_vel.iter().zip(&b.pos_vel).position(|(x, y)| x != y);
-    assert!(
-        diff.is_none(),
-        "body #{} differs between 1 and 2 threads",
-        diff.unwrap()
-    );
+    assert!(diff.is_none(), "body #{} differs between 1 and 2 threads", diff.unwrap());
     assert_eq!(a.fp.len(), b.fp.len());
     let d = a.fp.iter().zip(&b.fp).filter(|(x, y)| x != y).count();
-    assert_eq!(
-        d, 0,
-        "{d} numbers of the state differ between 1 and 2 threads"
-    );
+    assert_eq!(d, 0, "{d} numbers of the state differ between 1 and 2 threads");
 }

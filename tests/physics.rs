@@ -16,14 +16,7 @@ const G: Real = 9.81;
 // ---------------------------------------------------------------------------------------------
 
 fn frict(young: Real, poisson: Real, friction_angle: Real, density: Real, betan: Real) -> Material {
-    Material::Frict(FrictMat {
-        young,
-        poisson,
-        friction_angle,
-        density,
-        betan,
-        betas: 0.0,
-    })
+    Material::Frict(FrictMat { young, poisson, friction_angle, density, betan, betas: 0.0 })
 }
 
 /// The usual engine list: ForceResetter, collider, interaction loop, Newton.
@@ -36,15 +29,8 @@ fn add_engines(
     gravity: [Real; 3],
 ) {
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(
-        vec![BoundFunctor::Sphere, BoundFunctor::Wall],
-        -0.5,
-    )));
-    s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
-        geom,
-        vec![phys],
-        vec![law],
-    )));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor::Sphere, BoundFunctor::Wall], -0.5)));
+    s.add_engine(Engine::InteractionLoop(InteractionLoop::new(geom, vec![phys], vec![law])));
     s.add_engine(Engine::Newton(NewtonIntegrator::new(damping, gravity)));
 }
 
@@ -108,22 +94,9 @@ fn free_fall() {
     assert!((s.time - t).abs() < 1e-9, "scene.time {} vs {t}", s.time);
     assert!(rel(fall, fall_exact) < 1e-3, "fall {fall} vs {fall_exact}");
     // The discrete leapfrog sequence is reproduced to round-off.
-    assert!(
-        rel(fall, fall_leapfrog) < 1e-9,
-        "fall {fall} vs leapfrog {fall_leapfrog}"
-    );
-    assert!(
-        rel(-st.vel.z, G * t) < 1e-9,
-        "vz {} vs {}",
-        st.vel.z,
-        -G * t
-    );
-    assert!(
-        rel(st.pos.x - x0, vx * t) < 1e-9,
-        "x {} vs {}",
-        st.pos.x,
-        x0 + vx * t
-    );
+    assert!(rel(fall, fall_leapfrog) < 1e-9, "fall {fall} vs leapfrog {fall_leapfrog}");
+    assert!(rel(-st.vel.z, G * t) < 1e-9, "vz {} vs {}", st.vel.z, -G * t);
+    assert!(rel(st.pos.x - x0, vx * t) < 1e-9, "x {} vs {}", st.pos.x, x0 + vx * t);
     assert_eq!(st.pos.y, 0.0);
     assert_eq!(st.ang_vel, Vec3::zeros());
 }
@@ -156,10 +129,7 @@ fn free_fall_with_local_damping() {
     let v_exp = -G * dt - (n as Real - 1.0) * (1.0 - alpha) * G * dt;
     let fall = 10.0 - st.pos.z;
     let fall_exp = 0.5 * (1.0 - alpha) * G * t * t;
-    eprintln!(
-        "local damping: vz {} vs {v_exp}, fall {fall} vs {fall_exp}",
-        st.vel.z
-    );
+    eprintln!("local damping: vz {} vs {v_exp}, fall {fall} vs {fall_exp}", st.vel.z);
     assert!(rel(st.vel.z, v_exp) < 1e-9);
     assert!(rel(fall, fall_exp) < 1e-3);
     assert!(rel(st.vel.x, 1.5) < 1e-15);
@@ -218,23 +188,13 @@ struct Impact {
 fn wall_impact(beta: Real) -> Impact {
     let (r, young, v0, gap) = (0.01, 1e7, 1.0, 1e-4);
     let mut s: Scene<D3> = Scene::new();
-    let mat = s
-        .add_material(frict(young, 0.3, 0.0, 2500.0, beta))
-        .unwrap();
-    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap())
-        .unwrap();
+    let mat = s.add_material(frict(young, 0.3, 0.0, 2500.0, beta)).unwrap();
+    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap()).unwrap();
     let mut b = sudodem::utils::sphere(&s, [0.0, 0.0, r + gap], r, mat).unwrap();
     b.state.vel = Vec3::new(0.0, 0.0, -v0);
     let m = b.state.mass;
     let id = s.add_body(b).unwrap();
-    add_engines(
-        &mut s,
-        vec![GeomFunctor::WallSphere],
-        PhysFunctor::Frict,
-        LawFunctor::CundallStrack,
-        0.0,
-        [0.0; 3],
-    );
+    add_engines(&mut s, vec![GeomFunctor::WallSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let kn = young * r;
     let omega0 = (kn / m).sqrt();
     s.dt = PI / omega0 / 4000.0;
@@ -242,11 +202,7 @@ fn wall_impact(beta: Real) -> Impact {
     assert!(rel(kn_seen, kn) < 1e-12, "kn {kn_seen} vs {kn}");
     let vz = s.bodies[id].state.vel.z;
     assert!(vz > 0.0);
-    Impact {
-        e: vz / v0,
-        contact_time: steps_in_contact as Real * s.dt,
-        omega0,
-    }
+    Impact { e: vz / v0, contact_time: steps_in_contact as Real * s.dt, omega0 }
 }
 
 /// Two free spheres head-on along x (no gravity, frictionless), different radii and densities,
@@ -255,12 +211,8 @@ fn wall_impact(beta: Real) -> Impact {
 fn pair_impact(beta: Real) -> Impact {
     let (r1, r2, young, v0, gap) = (0.01, 0.015, 1e7, 1.0, 1e-4);
     let mut s: Scene<D3> = Scene::new();
-    let mat1 = s
-        .add_material(frict(young, 0.3, 0.0, 2500.0, beta))
-        .unwrap();
-    let mat2 = s
-        .add_material(frict(young, 0.3, 0.0, 5000.0, beta))
-        .unwrap();
+    let mat1 = s.add_material(frict(young, 0.3, 0.0, 2500.0, beta)).unwrap();
+    let mat2 = s.add_material(frict(young, 0.3, 0.0, 5000.0, beta)).unwrap();
     let mut b1 = sudodem::utils::sphere(&s, [0.0, 0.0, 0.0], r1, mat1).unwrap();
     let mut b2 = sudodem::utils::sphere(&s, [r1 + r2 + gap, 0.0, 0.0], r2, mat2).unwrap();
     let (m1, m2) = (b1.state.mass, b2.state.mass);
@@ -268,14 +220,7 @@ fn pair_impact(beta: Real) -> Impact {
     b2.state.vel = Vec3::new(-v0 * m1 / (m1 + m2), 0.0, 0.0);
     let i1 = s.add_body(b1).unwrap();
     let i2 = s.add_body(b2).unwrap();
-    add_engines(
-        &mut s,
-        vec![GeomFunctor::SphereSphere],
-        PhysFunctor::Frict,
-        LawFunctor::CundallStrack,
-        0.0,
-        [0.0; 3],
-    );
+    add_engines(&mut s, vec![GeomFunctor::SphereSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let kn = 2.0 * young * r1 * young * r2 / (young * r1 + young * r2);
     let m_eff = m1 * m2 / (m1 + m2);
     let omega0 = (kn / m_eff).sqrt();
@@ -287,11 +232,7 @@ fn pair_impact(beta: Real) -> Impact {
     let p = v1 * m1 + v2 * m2;
     assert!(p.norm() < 1e-12 * m1 * v0, "momentum {p:?}");
     assert!(v1.y == 0.0 && v1.z == 0.0 && v2.y == 0.0 && v2.z == 0.0);
-    Impact {
-        e: (v2.x - v1.x) / v0,
-        contact_time: steps_in_contact as Real * s.dt,
-        omega0,
-    }
+    Impact { e: (v2.x - v1.x) / v0, contact_time: steps_in_contact as Real * s.dt, omega0 }
 }
 
 /// Step until a contact has formed and ended again; returns (steps with a real contact, kn of
@@ -304,7 +245,7 @@ fn run_until_separated(s: &mut Scene<D3>) -> (u64, Real) {
         let real: Vec<_> = s.interactions.list.iter().filter(|i| i.is_real()).collect();
         if let Some(i) = real.first() {
             in_contact += 1;
-            kn = i.phys.as_ref().unwrap().kn;
+            kn = i.phys().unwrap().kn;
         } else if in_contact > 0 {
             // Separated: a few more steps to be sure nothing else happens.
             s.run(100).unwrap();
@@ -321,11 +262,7 @@ fn restitution_sphere_wall_and_sphere_sphere() {
     // (e = exp(−πβ/√(1−β²)), duration π/√(1−β²)).
     for beta in [0.05, 0.3] {
         let (e, tc) = oscillator_impact(beta, false, 1e-5);
-        assert!(
-            rel(e, e_classic(beta)) < 1e-7,
-            "RK4 {e} vs {}",
-            e_classic(beta)
-        );
+        assert!(rel(e, e_classic(beta)) < 1e-7, "RK4 {e} vs {}", e_classic(beta));
         assert!(rel(tc, PI / (1.0 - beta * beta).sqrt()) < 1e-5);
     }
     for beta in [0.05, 0.3] {
@@ -337,15 +274,9 @@ fn restitution_sphere_wall_and_sphere_sphere() {
         let wd = (1.0 - beta * beta).sqrt();
         let tf = (PI - (2.0 * beta * wd / (1.0 - 2.0 * beta * beta)).atan()) / wd;
         let e_clip_cf = -(-beta * tf).exp() * ((wd * tf).cos() - beta / wd * (wd * tf).sin());
-        assert!(
-            rel(e_clip, e_clip_cf) < 1e-7,
-            "RK4 {e_clip} vs closed form {e_clip_cf}"
-        );
+        assert!(rel(e_clip, e_clip_cf) < 1e-7, "RK4 {e_clip} vs closed form {e_clip_cf}");
         assert!(e_clip > e_cl, "clipping must raise e");
-        for (name, imp) in [
-            ("sphere-wall", wall_impact(beta)),
-            ("sphere-sphere", pair_impact(beta)),
-        ] {
+        for (name, imp) in [("sphere-wall", wall_impact(beta)), ("sphere-sphere", pair_impact(beta))] {
             let tc = tc_clip / imp.omega0;
             eprintln!(
                 "{name} beta={beta}: e_sim = {:.6}, e_clipped_ODE = {e_clip:.6} (rel {:.2e}), e_classic = {e_cl:.6} (sim/classic - 1 = {:+.3}%), contact time sim {:.4e} s vs ODE {tc:.4e} s",
@@ -354,16 +285,8 @@ fn restitution_sphere_wall_and_sphere_sphere() {
                 (imp.e / e_cl - 1.0) * 100.0,
                 imp.contact_time
             );
-            assert!(
-                rel(imp.e, e_clip) < 0.005,
-                "{name} beta={beta}: e {} vs clipped-model {e_clip}",
-                imp.e
-            );
-            assert!(
-                rel(imp.contact_time, tc) < 0.01,
-                "{name}: contact time {} vs {tc}",
-                imp.contact_time
-            );
+            assert!(rel(imp.e, e_clip) < 0.005, "{name} beta={beta}: e {} vs clipped-model {e_clip}", imp.e);
+            assert!(rel(imp.contact_time, tc) < 0.01, "{name}: contact time {} vs {tc}", imp.contact_time);
         }
     }
 }
@@ -379,11 +302,8 @@ fn restitution_sphere_wall_and_sphere_sphere() {
 fn sliding_to_rolling() {
     let (r, young, mu, v0) = (0.01, 1e7, 0.5, 1.0);
     let mut s: Scene<D3> = Scene::new();
-    let mat = s
-        .add_material(frict(young, 0.5, (mu as Real).atan(), 2500.0, 0.0))
-        .unwrap();
-    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap())
-        .unwrap();
+    let mat = s.add_material(frict(young, 0.5, (mu as Real).atan(), 2500.0, 0.0)).unwrap();
+    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap()).unwrap();
     let kn = young * r;
     let mut b = sudodem::utils::sphere(&s, [0.0, 0.0, r], r, mat).unwrap();
     let m = b.state.mass;
@@ -451,26 +371,14 @@ fn energy_conservation_in_box() {
     let (r, young, lx, lz) = (0.05, 1e7, 0.6, 0.8);
     let mut s: Scene<D3> = Scene::new();
     let mat = s.add_material(frict(young, 0.3, 0.0, 2500.0, 0.0)).unwrap();
-    for (pos, axis, sense) in [
-        (0.0, 0, 1),
-        (lx, 0, -1),
-        (0.0, 1, 1),
-        (lx, 1, -1),
-        (0.0, 2, 1),
-        (lz, 2, -1),
-    ] {
-        s.add_body(sudodem::utils::wall3(pos, axis, sense, mat).unwrap())
-            .unwrap();
+    for (pos, axis, sense) in [(0.0, 0, 1), (lx, 0, -1), (0.0, 1, 1), (lx, 1, -1), (0.0, 2, 1), (lz, 2, -1)] {
+        s.add_body(sudodem::utils::wall3(pos, axis, sense, mat).unwrap()).unwrap();
     }
     let mut rng = Rng(12345);
     for i in 0..3 {
         for j in 0..3 {
             for k in 0..4 {
-                let c = [
-                    0.15 + 0.15 * i as Real,
-                    0.15 + 0.15 * j as Real,
-                    0.15 + 0.15 * k as Real,
-                ];
+                let c = [0.15 + 0.15 * i as Real, 0.15 + 0.15 * j as Real, 0.15 + 0.15 * k as Real];
                 let mut b = sudodem::utils::sphere(&s, c, r, mat).unwrap();
                 b.state.vel = Vec3::new(rng.sym(), rng.sym(), rng.sym()) * 1.5;
                 s.add_body(b).unwrap();
@@ -502,7 +410,7 @@ fn energy_conservation_in_box() {
         let mut ec = 0.0;
         let mut nc = 0;
         for i in s.interactions.list.iter().filter(|i| i.is_real()) {
-            let (g, p) = (i.geom.as_ref().unwrap(), i.phys.as_ref().unwrap());
+            let (g, p) = (i.geom().unwrap(), i.phys().unwrap());
             ec += 0.5 * p.kn * g.depth * g.depth;
             nc += 1;
         }
@@ -510,14 +418,9 @@ fn energy_conservation_in_box() {
         let mut ec_bf = 0.0;
         let mut nc_bf = 0;
         for a in 6..nb {
-            for (pos, axis, sense) in [
-                (0.0, 0, 1.0),
-                (lx, 0, -1.0),
-                (0.0, 1, 1.0),
-                (lx, 1, -1.0),
-                (0.0, 2, 1.0),
-                (lz, 2, -1.0),
-            ] {
+            for (pos, axis, sense) in
+                [(0.0, 0, 1.0), (lx, 0, -1.0), (0.0, 1, 1.0), (lx, 1, -1.0), (0.0, 2, 1.0), (lz, 2, -1.0)]
+            {
                 let d = r - (x[a][axis] - pos) * sense;
                 if d > 0.0 {
                     ec_bf += 0.5 * young * r * d * d;
@@ -533,18 +436,12 @@ fn energy_conservation_in_box() {
             }
         }
         assert_eq!(nc, nc_bf, "contacts in the scene vs brute force");
-        assert!(
-            (ec - ec_bf).abs() <= 1e-9 * ec_bf.max(1e-12),
-            "contact energy {ec} vs {ec_bf}"
-        );
+        assert!((ec - ec_bf).abs() <= 1e-9 * ec_bf.max(1e-12), "contact energy {ec} vs {ec_bf}");
         (ek + ep + ec, ec, nc)
     };
 
     let snap = |s: &Scene<D3>| -> (Vec<Vec3>, Vec<Vec3>) {
-        (
-            s.bodies.iter().map(|b| b.state.pos).collect(),
-            s.bodies.iter().map(|b| b.state.vel).collect(),
-        )
+        (s.bodies.iter().map(|b| b.state.pos).collect(), s.bodies.iter().map(|b| b.state.vel).collect())
     };
     let (x, vm) = snap(&s);
     s.step().unwrap();
@@ -619,14 +516,7 @@ fn torque_free_asymmetric_body() {
     let w0 = Vec3::new(1.0, 0.1, 0.5);
     b.state.ang_vel = w0;
     let id = s.add_body(b).unwrap();
-    add_engines(
-        &mut s,
-        vec![GeomFunctor::SphereSphere],
-        PhysFunctor::Frict,
-        LawFunctor::CundallStrack,
-        0.0,
-        [0.0; 3],
-    );
+    add_engines(&mut s, vec![GeomFunctor::SphereSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let dt = 1e-4; // dt |ω| ≈ 1.1e-4
     s.dt = dt;
     let ek0 = s.bodies[id].state.rot_kinetic_energy();
@@ -686,11 +576,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
     let mut s: Scene<D3> = Scene::new();
     let mat = s
         .add_material(Material::RolFrict(RolFrictMat {
-            frict: FrictMat {
-                friction_angle: 0.8,
-                density: 2500.0,
-                ..Default::default()
-            },
+            frict: FrictMat { friction_angle: 0.8, density: 2500.0, ..Default::default() },
             kn,
             ks: 5e4,
             alpha_kr: beta,
@@ -698,8 +584,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
             ..Default::default()
         }))
         .unwrap();
-    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap())
-        .unwrap();
+    s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap()).unwrap();
     let mut b = sudodem::utils::sphere(&s, [0.0, 0.0, r], r, mat).unwrap();
     let m = b.state.mass;
     b.state.pos.z = r - m * G / kn;
@@ -710,9 +595,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
         &mut s,
         vec![GeomFunctor::WallSphere],
         PhysFunctor::RolFrict,
-        LawFunctor::RollingResistance {
-            use_rolling_resistance: rolling,
-        },
+        LawFunctor::RollingResistance { use_rolling_resistance: rolling },
         0.0,
         [0.0, 0.0, -G],
     );
@@ -726,7 +609,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
         samples.push((s.time, st.vel.x, st.ang_vel.y));
         if k == n / 40 {
             let i = s.interactions.list.iter().find(|i| i.is_real()).unwrap();
-            let (g, p) = (i.geom.as_ref().unwrap(), i.phys.as_ref().unwrap());
+            let (g, p) = (i.geom().unwrap(), i.phys().unwrap());
             let fnorm = p.kn * g.depth;
             cap_ratio = p.moment_bending.norm() / (0.25 * xi * beta * fnorm * r);
             // The rolling stiffness of a wall contact: kr = 0.25 β² kn r².
@@ -734,12 +617,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
             assert!(rel(rp.kr, 0.25 * beta * beta * kn * r * r) < 1e-12);
         }
     }
-    RollRun {
-        samples,
-        x_final: s.bodies[id].state.pos.x,
-        cap_ratio,
-        m,
-    }
+    RollRun { samples, x_final: s.bodies[id].state.pos.x, cap_ratio, m }
 }
 
 /// Least-squares slope of (t, v).
@@ -747,9 +625,7 @@ fn slope(pts: &[(Real, Real)]) -> Real {
     let n = pts.len() as Real;
     let (st, sv) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
     let (mt, mv) = (st / n, sv / n);
-    let (num, den) = pts.iter().fold((0.0, 0.0), |a, p| {
-        (a.0 + (p.0 - mt) * (p.1 - mv), a.1 + (p.0 - mt) * (p.0 - mt))
-    });
+    let (num, den) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + (p.0 - mt) * (p.1 - mv), a.1 + (p.0 - mt) * (p.0 - mt)));
     num / den
 }
 
@@ -762,28 +638,15 @@ fn rolling_resistance_deceleration() {
     let a_exp = 0.25 * xi * beta * G / 1.4;
     let t_stop = v0 / a_exp;
     let run = rolling_run(beta, xi, true, v0, 1.5 * t_stop);
-    let fit: Vec<(Real, Real)> = run
-        .samples
-        .iter()
-        .filter(|p| p.0 > 0.2 * t_stop && p.0 < 0.7 * t_stop)
-        .map(|p| (p.0, p.1))
-        .collect();
+    let fit: Vec<(Real, Real)> =
+        run.samples.iter().filter(|p| p.0 > 0.2 * t_stop && p.0 < 0.7 * t_stop).map(|p| (p.0, p.1)).collect();
     let a = -slope(&fit);
     let last = run.samples.last().unwrap();
-    let tail_max = run
-        .samples
-        .iter()
-        .filter(|p| p.0 > 1.2 * t_stop)
-        .map(|p| p.1.abs())
-        .fold(0.0, Real::max);
+    let tail_max = run.samples.iter().filter(|p| p.0 > 1.2 * t_stop).map(|p| p.1.abs()).fold(0.0, Real::max);
     let x_exp = v0 * v0 / (2.0 * a_exp);
     // Rolling without slip during the plastic phase.
-    let slip_max = run
-        .samples
-        .iter()
-        .filter(|p| p.0 < 0.9 * t_stop)
-        .map(|p| (p.1 - p.2 * 0.01).abs())
-        .fold(0.0, Real::max);
+    let slip_max =
+        run.samples.iter().filter(|p| p.0 < 0.9 * t_stop).map(|p| (p.1 - p.2 * 0.01).abs()).fold(0.0, Real::max);
     eprintln!(
         "rolling resistance: a = {a:.5} m/s² vs {a_exp:.5} (rel {:.2e}); |Mr|/cap = {:.6}; x_final {:.5} vs {x_exp:.5}; max |v| after 1.2 t_stop = {tail_max:.2e}; final v {:.2e}; max slip {slip_max:.2e}; m = {:.5}",
         rel(a, a_exp),
@@ -793,31 +656,15 @@ fn rolling_resistance_deceleration() {
         run.m
     );
     assert!(rel(a, a_exp) < 0.03, "deceleration {a} vs {a_exp}");
-    assert!(
-        rel(run.cap_ratio, 1.0) < 1e-6,
-        "rolling moment not at its cap: {}",
-        run.cap_ratio
-    );
+    assert!(rel(run.cap_ratio, 1.0) < 1e-6, "rolling moment not at its cap: {}", run.cap_ratio);
     assert!(tail_max < 0.01 * v0, "does not come to rest: {tail_max}");
-    assert!(
-        rel(run.x_final, x_exp) < 0.03,
-        "stopping distance {} vs {x_exp}",
-        run.x_final
-    );
+    assert!(rel(run.x_final, x_exp) < 0.03, "stopping distance {} vs {x_exp}", run.x_final);
     assert!(slip_max < 0.01 * v0, "slip {slip_max}");
 
     // Without rolling resistance the sphere keeps rolling at v0.
     let free = rolling_run(beta, xi, false, v0, 0.5 * t_stop);
-    let vmin = free
-        .samples
-        .iter()
-        .map(|p| p.1)
-        .fold(Real::INFINITY, Real::min);
-    let vmax = free
-        .samples
-        .iter()
-        .map(|p| p.1)
-        .fold(Real::NEG_INFINITY, Real::max);
+    let vmin = free.samples.iter().map(|p| p.1).fold(Real::INFINITY, Real::min);
+    let vmax = free.samples.iter().map(|p| p.1).fold(Real::NEG_INFINITY, Real::max);
     eprintln!(
         "no rolling resistance: v in [{vmin:.6}, {vmax:.6}], x_final {:.5} vs {:.5}",
         free.x_final,

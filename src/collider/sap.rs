@@ -73,11 +73,7 @@ fn may_collide<D: Dim>(a: &Body<D>, b: &Body<D>) -> bool {
 impl InsertionSortCollider {
     /// A collider with the given bounding functors and Verlet distance.
     pub fn new(bound_functors: Vec<BoundFunctor>, verlet_dist: Real) -> Self {
-        InsertionSortCollider {
-            bound_functors,
-            verlet_dist,
-            ..Default::default()
-        }
+        InsertionSortCollider { bound_functors, verlet_dist, ..Default::default() }
     }
 
     /// Forget the sorted state (the next run re-initialises).
@@ -98,10 +94,7 @@ impl InsertionSortCollider {
         bodies_version: u64,
     ) -> Result<(), SimError> {
         let n = D::N;
-        if !self.st.ready
-            || self.st.bodies_version != bodies_version
-            || self.st.nbodies != bodies.len()
-        {
+        if !self.st.ready || self.st.bodies_version != bodies_version || self.st.nbodies != bodies.len() {
             return self.reinit(bodies, inter, bodies_version);
         }
         // Has any finite body left its enlarged box?
@@ -116,10 +109,7 @@ impl InsertionSortCollider {
         }) || st.infinite.iter().any(|&w| {
             let body = &bodies[w as usize];
             let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
-            (0..n).any(|k| {
-                bb.min.get(k) < st.lo[w as usize * n + k]
-                    || bb.max.get(k) > st.hi[w as usize * n + k]
-            })
+            (0..n).any(|k| bb.min.get(k) < st.lo[w as usize * n + k] || bb.max.get(k) > st.hi[w as usize * n + k])
         });
         if !left {
             return Ok(());
@@ -210,11 +200,7 @@ impl InsertionSortCollider {
         self.num_reinit += 1;
         self.num_updates += 1;
         let nb = bodies.len();
-        let mut st = SapState {
-            bodies_version: version,
-            nbodies: nb,
-            ..Default::default()
-        };
+        let mut st = SapState { bodies_version: version, nbodies: nb, ..Default::default() };
         st.lo = vec![0.0; nb * n];
         st.hi = vec![0.0; nb * n];
         st.in_sap = vec![false; nb];
@@ -256,16 +242,8 @@ impl InsertionSortCollider {
             .map(|k| {
                 let mut v: Vec<SapBound> = Vec::with_capacity(2 * st.finite.len());
                 for &b in &st.finite {
-                    v.push(SapBound {
-                        coord: st.lo[b as usize * n + k],
-                        id: b,
-                        is_min: true,
-                    });
-                    v.push(SapBound {
-                        coord: st.hi[b as usize * n + k],
-                        id: b,
-                        is_min: false,
-                    });
+                    v.push(SapBound { coord: st.lo[b as usize * n + k], id: b, is_min: true });
+                    v.push(SapBound { coord: st.hi[b as usize * n + k], id: b, is_min: false });
                 }
                 v.sort_by(|a, b| a.coord.total_cmp(&b.coord).then(b.is_min.cmp(&a.is_min)));
                 v
@@ -331,14 +309,8 @@ impl InsertionSortCollider {
 /// Insert a potential interaction with the ids in functor order (unbounded/wall shapes first,
 /// otherwise the smaller id first).
 fn insert_ordered<D: Dim>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32) {
-    let (ka, kb) = (
-        bodies[a as usize].shape.kind(),
-        bodies[b as usize].shape.kind(),
-    );
-    let a_first = match (
-        crate::contact::first_rank(ka),
-        crate::contact::first_rank(kb),
-    ) {
+    let (ka, kb) = (bodies[a as usize].shape.kind(), bodies[b as usize].shape.kind());
+    let a_first = match (crate::contact::first_rank(ka), crate::contact::first_rank(kb)) {
         (ra, rb) if ra != rb => ra < rb,
         _ => a < b,
     };

@@ -48,12 +48,8 @@ impl NarrowPhase<D3> for Shape3 {
     #[inline]
     fn collide(a: &Self, sa: &State<D3>, b: &Self, sb: &State<D3>) -> Option<Touch<D3>> {
         match (a, b) {
-            (Shape3::Sphere(s1), Shape3::Sphere(s2)) => {
-                sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos)
-            }
-            (Shape3::Wall(w), Shape3::Sphere(s)) => {
-                wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos)
-            }
+            (Shape3::Sphere(s1), Shape3::Sphere(s2)) => sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos),
+            (Shape3::Wall(w), Shape3::Sphere(s)) => wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos),
             _ => None,
         }
     }
@@ -63,9 +59,7 @@ impl NarrowPhase<D2> for Shape2 {
     #[inline]
     fn collide(a: &Self, sa: &State<D2>, b: &Self, sb: &State<D2>) -> Option<Touch<D2>> {
         match (a, b) {
-            (Shape2::Disk(s1), Shape2::Disk(s2)) => {
-                sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos)
-            }
+            (Shape2::Disk(s1), Shape2::Disk(s2)) => sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos),
             (Shape2::Wall(w), Shape2::Disk(s)) => wall_sphere::<D2>(w, &sa.pos, s.radius, &sb.pos),
             _ => None,
         }

@@ -29,12 +29,5 @@ pub fn wall_sphere<D: Dim>(w: &Wall, pw: &D::V, r: Real, p: &D::V) -> Option<Tou
     let normal = D::unit(k) * side;
     let point2 = *p - normal * r;
     let point1 = *p - normal * dist;
-    Some(Touch {
-        normal,
-        depth,
-        point1,
-        point2,
-        contact_point: (point1 + point2) * 0.5,
-        radii: [r, r],
-    })
+    Some(Touch { normal, depth, point1, point2, contact_point: (point1 + point2) * 0.5, radii: [r, r] })
 }

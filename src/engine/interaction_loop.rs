@@ -4,7 +4,7 @@
 use crate::body::Body;
 use crate::contact::NarrowPhase;
 use crate::error::SimError;
-use crate::interaction::{ContactGeom, Interaction};
+use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
 use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Dim, Linear, Real};
@@ -24,6 +24,11 @@ pub struct InteractionLoop {
     pub law_functors: Vec<LawFunctor>,
     #[serde(skip)]
     checked_version: Option<u64>,
+    /// Per body: centre and bounding radius (infinite for unbounded shapes), refreshed every
+    /// step into one compact array so that most potential pairs are rejected without touching
+    /// the bodies.
+    #[serde(skip)]
+    spheres: Vec<[Real; 4]>,
 }
 
 const PAR_MIN: usize = 512;
@@ -36,6 +41,7 @@ impl InteractionLoop {
             phys_functors: phys,
             law_functors: law,
             checked_version: None,
+            spheres: vec![],
         }
     }
 
@@ -70,22 +76,11 @@ impl InteractionLoop {
         }
         for (i, a) in kinds.iter().enumerate() {
             for b in &kinds[i..] {
-                let possible = if a.0 == b.0 {
-                    a.2 >= 2 && a.3 && !a.4
-                } else {
-                    (a.3 || b.3) && !(a.4 && b.4)
-                };
+                let possible = if a.0 == b.0 { a.2 >= 2 && a.3 && !a.4 } else { (a.3 || b.3) && !(a.4 && b.4) };
                 if possible && !self.has_geom(a.0, b.0) {
-                    let need = GeomFunctor::for_kinds(a.0, b.0)
-                        .map(|g| g.name())
-                        .unwrap_or("a functor for this pair");
+                    let need = GeomFunctor::for_kinds(a.0, b.0).map(|g| g.name()).unwrap_or("a functor for this pair");
                     let other = if a.0 == b.0 {
-                        bodies
-                            .iter()
-                            .filter(|x| x.bounded && x.shape.kind() == a.0)
-                            .nth(1)
-                            .map(|x| x.id)
-                            .unwrap_or(a.1)
+                        bodies.iter().filter(|x| x.bounded && x.shape.kind() == a.0).nth(1).map(|x| x.id).unwrap_or(a.1)
                     } else {
                         b.1
                     };
@@ -133,11 +128,7 @@ impl InteractionLoop {
             }
         }
         if self.law_functors.is_empty() && bodies.len() >= 2 {
-            return Err(SimError::MissingLaw(
-                0,
-                1,
-                "Law2_ScGeom_FrictPhys_CundallStrack()".into(),
-            ));
+            return Err(SimError::MissingLaw(0, 1, "Law2_ScGeom_FrictPhys_CundallStrack()".into()));
         }
         Ok(())
     }
@@ -152,40 +143,45 @@ impl InteractionLoop {
         let iter = scene.iter as i64;
         let bodies = &scene.bodies;
         let materials = &scene.materials;
-        let law = self
-            .law_functors
-            .first()
-            .copied()
-            .unwrap_or(LawFunctor::CundallStrack);
+        let law = self.law_functors.first().copied().unwrap_or(LawFunctor::CundallStrack);
         let rolling = law.rolling();
-        let this = &*self;
-        parallel::for_each_mut(&mut scene.interactions.list, PAR_MIN, |_, i| {
-            update_interaction(this, i, bodies, materials, dt, iter, rolling);
-        });
-        // Force assembly: each body sums its interactions in increasing interaction order.
-        let nb = scene.bodies.len();
-        let (start, adj, list) = scene.interactions.adjacency(nb);
-        let forces = &mut scene.forces;
-        parallel::for_each_mut(&mut forces.fb, PAR_MIN, |b, fb| {
-            let (s, e) = (start[b] as usize, start[b + 1] as usize);
-            if s == e {
-                return;
+        let mut spheres = std::mem::take(&mut self.spheres);
+        spheres.resize(bodies.len(), [0.0; 4]);
+        parallel::for_each_mut(&mut spheres, 4096, |k, s| {
+            let b = &bodies[k];
+            for (d, x) in s.iter_mut().enumerate().take(D::N) {
+                *x = b.state.pos.get(d);
             }
-            let mut f = D::V::zero();
-            let mut t = D::A::zero();
-            for &code in &adj[s..e] {
-                let i = &list[(code >> 1) as usize];
-                if code & 1 == 0 {
-                    f -= i.force;
-                    t += i.torque1;
-                } else {
-                    f += i.force;
-                    t += i.torque2;
+            s[3] = b.shape.bounding_radius().unwrap_or(Real::INFINITY);
+        });
+        let this = &*self;
+        let sph = &spheres;
+        parallel::for_each_mut(&mut scene.interactions.list, PAR_MIN, |_, i| {
+            let (a, b) = (&sph[i.id1 as usize], &sph[i.id2 as usize]);
+            let rs = a[3] + b[3];
+            if rs.is_finite() {
+                let d2 = (0..D::N).map(|d| (a[d] - b[d]) * (a[d] - b[d])).sum::<Real>();
+                if d2 >= rs * rs {
+                    i.contact = None;
+                    return;
                 }
             }
-            fb.0 += f;
-            fb.1 += t;
+            update_interaction(this, i, bodies, materials, dt, iter, rolling);
         });
+        self.spheres = spheres;
+        // Force assembly, serial in interaction order: every body receives its contributions in
+        // the same order whatever the number of threads (bit-identical results), and the
+        // contacts are read once, in sequence.
+        let fb = &mut scene.forces.fb;
+        for i in &scene.interactions.list {
+            if let Some(c) = &i.contact {
+                let (a, b) = (i.id1 as usize, i.id2 as usize);
+                fb[a].0 -= c.force;
+                fb[a].1 += c.torque1;
+                fb[b].0 += c.force;
+                fb[b].1 += c.torque2;
+            }
+        }
         Ok(())
     }
 }
@@ -201,11 +197,8 @@ fn update_interaction<D: Dim>(
     rolling: bool,
 ) {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-    let Some(t) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state)
-    else {
-        if i.geom.is_some() {
-            i.reset();
-        }
+    let Some(t) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state) else {
+        i.contact = None;
         return;
     };
     let (s1, s2) = (&b1.state, &b2.state);
@@ -215,7 +208,6 @@ fn update_interaction<D: Dim>(
     let rel = v2 - v1;
     let n = t.normal;
     let vt = rel - n * rel.dot(&n);
-    let prev_normal = i.geom.as_ref().map(|g| g.normal).unwrap_or(n);
     let geom = ContactGeom {
         normal: n,
         depth: t.depth,
@@ -223,30 +215,41 @@ fn update_interaction<D: Dim>(
         point1: t.point1,
         point2: t.point2,
         shear_inc: vt * dt,
+        radii: t.radii,
+    };
+    let prev_normal = i.contact.as_ref().map(|c| c.geom.normal).unwrap_or(n);
+    let kin = ContactKinematics {
         rel_vel: rel,
         prev_normal,
         twist_angle: 0.5 * dt * D::spin_about(&n, &(s1.ang_vel + s2.ang_vel)),
         rel_rot: (s2.ang_vel - s1.ang_vel) * dt,
-        radii: t.radii,
     };
-    if i.phys.is_none() {
-        let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
-        let Some(pf) = lp.phys_for(m1.kind(), m2.kind()) else {
-            return;
-        };
-        i.phys = Some(pf.make::<D>(m1, m2, t.radii));
-        i.iter_made_real = iter;
-    }
+    let contact = match &mut i.contact {
+        Some(c) => {
+            c.geom = geom;
+            c
+        }
+        None => {
+            let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
+            let Some(pf) = lp.phys_for(m1.kind(), m2.kind()) else { return };
+            i.contact.insert(Box::new(Contact {
+                phys: pf.make::<D>(m1, m2, t.radii),
+                geom,
+                iter_made_real: iter,
+                force: D::V::zero(),
+                torque1: D::A::zero(),
+                torque2: D::A::zero(),
+            }))
+        }
+    };
     let m_eff = match (b1.dynamic, b2.dynamic) {
         (true, true) => s1.mass * s2.mass / (s1.mass + s2.mass),
         (true, false) => s1.mass,
         (false, true) => s2.mass,
         _ => 0.0,
     };
-    let phys = i.phys.as_mut().unwrap();
-    let out = linear::apply(&geom, phys, &s1.pos, &s2.pos, m_eff, rolling);
-    i.geom = Some(geom);
-    i.force = out.force;
-    i.torque1 = out.torque1;
-    i.torque2 = out.torque2;
+    let out = linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling);
+    contact.force = out.force;
+    contact.torque1 = out.torque1;
+    contact.torque2 = out.torque2;
 }

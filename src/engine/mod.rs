@@ -48,12 +48,7 @@ pub struct EngineSlot {
 impl EngineSlot {
     /// A live, unlabelled engine.
     pub fn new(engine: Engine) -> Self {
-        EngineSlot {
-            engine,
-            label: String::new(),
-            dead: false,
-            exec_count: 0,
-        }
+        EngineSlot { engine, label: String::new(), dead: false, exec_count: 0 }
     }
     /// SudoDEM class name of the engine.
     pub fn class_name(&self) -> &'static str {

@@ -40,11 +40,7 @@ impl Default for NewtonIntegrator {
 impl NewtonIntegrator {
     /// Integrator with damping and gravity.
     pub fn new(damping: Real, gravity: [Real; 3]) -> Self {
-        NewtonIntegrator {
-            damping,
-            gravity,
-            ..Default::default()
-        }
+        NewtonIntegrator { damping, gravity, ..Default::default() }
     }
 
     /// Advance every body by one time step.
@@ -111,12 +107,8 @@ impl NewtonIntegrator {
                 scene.iter
             )));
         }
-        self.max_velocity_sq = scene
-            .bodies
-            .iter()
-            .filter(|b| b.dynamic)
-            .map(|b| b.state.vel.norm2())
-            .fold(0.0, Real::max);
+        self.max_velocity_sq =
+            scene.bodies.iter().filter(|b| b.dynamic).map(|b| b.state.vel.norm2()).fold(0.0, Real::max);
         Ok(())
     }
 }

@@ -32,13 +32,7 @@ pub struct PeriodicSchedule {
 impl PeriodicSchedule {
     /// A schedule with the given periods (0 = off) and no limit.
     pub fn new(iter_period: u64, virt_period: Real, real_period: Real) -> Self {
-        PeriodicSchedule {
-            iter_period,
-            virt_period,
-            real_period,
-            n_do: -1,
-            ..Default::default()
-        }
+        PeriodicSchedule { iter_period, virt_period, real_period, n_do: -1, ..Default::default() }
     }
     /// Decide whether it is due at (iter, time, real time) and, if so, record the run.
     pub fn due(&mut self, iter: u64, time: Real, real: Real) -> bool {

@@ -8,7 +8,7 @@
 //! - Rolling and twisting moments, Eq. (5): incremental elastic moments from the relative
 //!   rotation, capped by 0.25ξβ·fn·r and 0.65βμ·fn·r.
 
-use crate::interaction::{ContactGeom, ContactPhys};
+use crate::interaction::{ContactGeom, ContactKinematics, ContactPhys};
 use crate::math::{Dim, Linear, Real};
 
 /// Forces and torques produced by the law on a contact.
@@ -26,6 +26,7 @@ pub struct LawOutput<D: Dim> {
 /// equivalent mass m1 m2/(m1+m2) (the dynamic body's mass against a fixed one).
 pub fn apply<D: Dim>(
     g: &ContactGeom<D>,
+    k: &ContactKinematics<D>,
     p: &mut ContactPhys<D>,
     pos1: &D::V,
     pos2: &D::V,
@@ -35,12 +36,8 @@ pub fn apply<D: Dim>(
     let n = g.normal;
     // Normal: elastic + viscous, never tensile.
     let fn_el = p.kn * g.depth;
-    let vn = g.rel_vel.dot(&n);
-    let cn = if p.betan > 0.0 {
-        2.0 * p.betan * (m_eff * p.kn).sqrt()
-    } else {
-        0.0
-    };
+    let vn = k.rel_vel.dot(&n);
+    let cn = if p.betan > 0.0 { 2.0 * p.betan * (m_eff * p.kn).sqrt() } else { 0.0 };
     let mut fn_visc = -cn * vn;
     if fn_el + fn_visc < 0.0 {
         fn_visc = -fn_el;
@@ -49,20 +46,15 @@ pub fn apply<D: Dim>(
     p.normal_viscous = n * fn_visc;
 
     // Shear: rotate the previous elastic shear force, add the increment, cap.
-    let mut fs = D::rotate_tangential(&p.shear_force, &g.prev_normal, &n, g.twist_angle)
-        - g.shear_inc * p.ks;
+    let mut fs = D::rotate_tangential(&p.shear_force, &k.prev_normal, &n, k.twist_angle) - g.shear_inc * p.ks;
     let max_fs = p.tan_phi * fn_el;
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;
     if p.sliding {
-        fs = if fs2 > 0.0 {
-            fs * (max_fs / fs2.sqrt())
-        } else {
-            fs
-        };
+        fs = if fs2 > 0.0 { fs * (max_fs / fs2.sqrt()) } else { fs };
         p.shear_viscous = D::V::zero();
     } else if p.betas > 0.0 {
-        let vt = g.rel_vel - n * vn;
+        let vt = k.rel_vel - n * vn;
         let cs = 2.0 * p.betas * (m_eff * p.ks).sqrt();
         p.shear_viscous = vt * (-cs);
     } else {
@@ -78,9 +70,9 @@ pub fn apply<D: Dim>(
     if rolling {
         if let Some(rp) = &p.rolling {
             let fn_abs = fn_el;
-            let dtw = D::ang_along(&g.rel_rot, &n);
-            let droll = g.rel_rot - dtw;
-            let mut mr = D::rotate_ang_frame(&p.moment_bending, &g.prev_normal, &n) - droll * rp.kr;
+            let dtw = D::ang_along(&k.rel_rot, &n);
+            let droll = k.rel_rot - dtw;
+            let mut mr = D::rotate_ang_frame(&p.moment_bending, &k.prev_normal, &n) - droll * rp.kr;
             // Keep only the part normal to n (round-off of the frame rotation).
             mr = mr - D::ang_along(&mr, &n);
             if let Some(cap) = rp.roll_cap {
@@ -103,9 +95,5 @@ pub fn apply<D: Dim>(
             torque1 -= mtot;
         }
     }
-    LawOutput {
-        force,
-        torque1,
-        torque2,
-    }
+    LawOutput { force, torque1, torque2 }
 }

@@ -109,16 +109,8 @@ impl PhysFunctor {
                 let rolling = RollingParams {
                     kr: 0.25 * beta_r * beta_r * kn * r1 * r2,
                     ktw: 0.5 * beta_t * beta_t * ks * r1 * r2,
-                    roll_cap: if xi >= 0.0 {
-                        Some(0.25 * xi * beta_r * r)
-                    } else {
-                        None
-                    },
-                    twist_cap: if eta_t >= 0.0 {
-                        eta_t * r
-                    } else {
-                        0.65 * beta_t * tan_phi * r
-                    },
+                    roll_cap: if xi >= 0.0 { Some(0.25 * xi * beta_r * r) } else { None },
+                    twist_cap: if eta_t >= 0.0 { eta_t * r } else { 0.65 * beta_t * tan_phi * r },
                 };
                 ContactPhys::new(kn, ks, tan_phi, betan, betas, Some(rolling))
             }
@@ -154,11 +146,6 @@ impl LawFunctor {
     }
     /// Whether the rolling/twisting moments are applied.
     pub fn rolling(self) -> bool {
-        matches!(
-            self,
-            LawFunctor::RollingResistance {
-                use_rolling_resistance: true
-            }
-        )
+        matches!(self, LawFunctor::RollingResistance { use_rolling_resistance: true })
     }
 }

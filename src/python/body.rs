@@ -44,9 +44,7 @@ macro_rules! body_do {
                         type $D = D3;
                         let n = s.bodies.len();
                         let $b = s.bodies.get_mut(id).ok_or_else(|| {
-                            PyIndexError::new_err(format!(
-                                "body #{id} no longer exists (O has {n} bodies)"
-                            ))
+                            PyIndexError::new_err(format!("body #{id} no longer exists (O has {n} bodies)"))
                         })?;
                         $body
                     }
@@ -55,9 +53,7 @@ macro_rules! body_do {
                         type $D = D2;
                         let n = s.bodies.len();
                         let $b = s.bodies.get_mut(id).ok_or_else(|| {
-                            PyIndexError::new_err(format!(
-                                "body #{id} no longer exists (O has {n} bodies)"
-                            ))
+                            PyIndexError::new_err(format!("body #{id} no longer exists (O has {n} bodies)"))
                         })?;
                         $body
                     }
@@ -94,9 +90,7 @@ impl PyBody {
     }
     /// A view on body `id` of a scene.
     pub fn attached(h: Arc<SceneHandle>, id: usize) -> Self {
-        PyBody {
-            inner: Mutex::new(BodyInner::Attached(h, id)),
-        }
+        PyBody { inner: Mutex::new(BodyInner::Attached(h, id)) }
     }
 }
 
@@ -136,10 +130,7 @@ impl PyBody {
         let h_id = match &*self.inner.lock().unwrap() {
             BodyInner::Attached(h, id) => Some((h.clone(), *id)),
             BodyInner::Own3(_, m) | BodyInner::Own2(_, m) => {
-                return Ok(m
-                    .as_ref()
-                    .map(|m| m.clone_ref(py))
-                    .unwrap_or_else(|| py.None()))
+                return Ok(m.as_ref().map(|m| m.clone_ref(py)).unwrap_or_else(|| py.None()))
             }
         };
         let (h, id) = h_id.unwrap();
@@ -148,10 +139,7 @@ impl PyBody {
             crate::with_scene!(&mut *g, s, D => s.bodies.get(id).map(|b| b.material))
         };
         let mats = h.py_materials.lock().unwrap();
-        Ok(mid
-            .and_then(|m| mats.get(m))
-            .map(|m| m.clone_ref(py))
-            .unwrap_or_else(|| py.None()))
+        Ok(mid.and_then(|m| mats.get(m)).map(|m| m.clone_ref(py)).unwrap_or_else(|| py.None()))
     }
     /// Alias of `material`.
     #[getter]
@@ -253,19 +241,8 @@ pub struct PyState {
     body: Py<PyBody>,
 }
 
-const STATE_ATTRS: &[&str] = &[
-    "pos",
-    "vel",
-    "angVel",
-    "ori",
-    "refPos",
-    "refOri",
-    "inertia",
-    "angMom",
-    "mass",
-    "blockedDOFs",
-    "isDamped",
-];
+const STATE_ATTRS: &[&str] =
+    &["pos", "vel", "angVel", "ori", "refPos", "refOri", "inertia", "angMom", "mass", "blockedDOFs", "isDamped"];
 
 fn state_get<D: DimPy>(py: Python<'_>, st: &State<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
     Ok(Some(match name {
@@ -279,12 +256,7 @@ fn state_get<D: DimPy>(py: Python<'_>, st: &State<D>, name: &str) -> PyResult<Op
         "angMom" => D::a_to_py(py, &st.angular_momentum())?,
         "mass" => st.mass.into_pyobject(py)?.into_any().unbind(),
         "blockedDOFs" => st.blocked_string().into_pyobject(py)?.into_any().unbind(),
-        "isDamped" => st
-            .is_damped
-            .into_pyobject(py)?
-            .to_owned()
-            .into_any()
-            .unbind(),
+        "isDamped" => st.is_damped.into_pyobject(py)?.to_owned().into_any().unbind(),
         _ => return Ok(None),
     }))
 }
@@ -320,9 +292,7 @@ fn state_set<D: DimPy>(st: &mut State<D>, name: &str, v: &Bound<'_, PyAny>) -> P
             }
             st.mass = m;
         }
-        "blockedDOFs" => {
-            st.blocked = State::<D>::parse_blocked(&v.extract::<String>()?).map_err(sim_err)?
-        }
+        "blockedDOFs" => st.blocked = State::<D>::parse_blocked(&v.extract::<String>()?).map_err(sim_err)?,
         "isDamped" => st.is_damped = v.extract()?,
         _ => return Ok(false),
     }
@@ -333,9 +303,8 @@ fn state_set<D: DimPy>(st: &mut State<D>, name: &str, v: &Bound<'_, PyAny>) -> P
 impl PyState {
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         let b = self.body.borrow(py);
-        body_do!(b, py, body, D => state_get::<D>(py, &body.state, name))?.ok_or_else(|| {
-            pyo3::exceptions::PyAttributeError::new_err(format!("State has no attribute '{name}'"))
-        })
+        body_do!(b, py, body, D => state_get::<D>(py, &body.state, name))?
+            .ok_or_else(|| pyo3::exceptions::PyAttributeError::new_err(format!("State has no attribute '{name}'")))
     }
     fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
         let b = self.body.borrow(py);
@@ -381,9 +350,7 @@ pub struct PyWall {
 }
 
 fn radius_of<D: Dim>(b: &Body<D>) -> PyResult<f64> {
-    b.shape
-        .radius()
-        .ok_or_else(|| PyValueError::new_err("shape has no radius"))
+    b.shape.radius().ok_or_else(|| PyValueError::new_err("shape has no radius"))
 }
 
 macro_rules! ball_shape {

@@ -4,9 +4,7 @@
 use super::handle::SceneHandle;
 use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
 use crate::collider::BoundFunctor as RBound;
-use crate::engine::{
-    Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule,
-};
+use crate::engine::{Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
 use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -60,11 +58,7 @@ pub struct PyLawFunctor {
     pub f: Mutex<RLaw>,
 }
 
-fn label_from(
-    kwargs: Option<&Bound<'_, PyDict>>,
-    class: &str,
-    allowed: &[&str],
-) -> PyResult<String> {
+fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
     let mut label = String::new();
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
@@ -72,9 +66,7 @@ fn label_from(
             if name == "label" {
                 label = v.extract()?;
             } else if !allowed.contains(&name.as_str()) {
-                return Err(PyTypeError::new_err(format!(
-                    "{class}() got an unexpected keyword argument '{name}'"
-                )));
+                return Err(PyTypeError::new_err(format!("{class}() got an unexpected keyword argument '{name}'")));
             }
         }
     }
@@ -105,66 +97,25 @@ functor_class!(
     PyBoundFunctor { f: RBound::Sphere },
     ["aabbEnlargeFactor"]
 );
-functor_class!(
-    Bo1WallAabb,
-    "Bo1_Wall_Aabb",
-    PyBoundFunctor,
-    PyBoundFunctor { f: RBound::Wall },
-    []
-);
-functor_class!(
-    Bo1DiskAabb,
-    "Bo1_Disk_Aabb",
-    PyBoundFunctor,
-    PyBoundFunctor { f: RBound::Disk },
-    []
-);
+functor_class!(Bo1WallAabb, "Bo1_Wall_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Wall }, []);
+functor_class!(Bo1DiskAabb, "Bo1_Disk_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Disk }, []);
 functor_class!(
     Ig2SphereSphere,
     "Ig2_Sphere_Sphere_ScGeom",
     PyGeomFunctor,
-    PyGeomFunctor {
-        f: RGeom::SphereSphere
-    },
+    PyGeomFunctor { f: RGeom::SphereSphere },
     ["interactionDetectionFactor", "avoidGranularRatcheting"]
 );
 functor_class!(
     Ig2SphereSphere6D,
     "Ig2_Sphere_Sphere_ScGeom6D",
     PyGeomFunctor,
-    PyGeomFunctor {
-        f: RGeom::SphereSphere
-    },
-    [
-        "interactionDetectionFactor",
-        "avoidGranularRatcheting",
-        "updateRotations",
-        "creep"
-    ]
+    PyGeomFunctor { f: RGeom::SphereSphere },
+    ["interactionDetectionFactor", "avoidGranularRatcheting", "updateRotations", "creep"]
 );
-functor_class!(
-    Ig2WallSphere,
-    "Ig2_Wall_Sphere_ScGeom",
-    PyGeomFunctor,
-    PyGeomFunctor {
-        f: RGeom::WallSphere
-    },
-    []
-);
-functor_class!(
-    Ig2DiskDisk,
-    "Ig2_Disk_Disk_ScGeom",
-    PyGeomFunctor,
-    PyGeomFunctor { f: RGeom::DiskDisk },
-    []
-);
-functor_class!(
-    Ig2WallDisk,
-    "Ig2_Wall_Disk_ScGeom",
-    PyGeomFunctor,
-    PyGeomFunctor { f: RGeom::WallDisk },
-    []
-);
+functor_class!(Ig2WallSphere, "Ig2_Wall_Sphere_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::WallSphere }, []);
+functor_class!(Ig2DiskDisk, "Ig2_Disk_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::DiskDisk }, []);
+functor_class!(Ig2WallDisk, "Ig2_Wall_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::WallDisk }, []);
 functor_class!(
     Ip2Frict,
     "Ip2_FrictMat_FrictMat_FrictPhys",
@@ -183,9 +134,7 @@ functor_class!(
     Law2CundallStrack,
     "Law2_ScGeom_FrictPhys_CundallStrack",
     PyLawFunctor,
-    PyLawFunctor {
-        f: Mutex::new(RLaw::CundallStrack)
-    },
+    PyLawFunctor { f: Mutex::new(RLaw::CundallStrack) },
     ["neverErase", "sphericalBodies", "traceEnergy"]
 );
 
@@ -198,20 +147,11 @@ pub struct RollingResistanceLawPy;
 impl RollingResistanceLawPy {
     #[new]
     #[pyo3(signature = (use_rolling_resistance = true, **kwargs))]
-    fn new(
-        use_rolling_resistance: bool,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<PyClassInitializer<Self>> {
+    fn new(use_rolling_resistance: bool, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
         let label = label_from(kwargs, "RollingResistanceLaw", &["traceEnergy"])?;
-        Ok(PyClassInitializer::from(PyFunctor {
-            label: Mutex::new(label),
-        })
-        .add_subclass(PyLawFunctor {
-            f: Mutex::new(RLaw::RollingResistance {
-                use_rolling_resistance,
-            }),
-        })
-        .add_subclass(RollingResistanceLawPy))
+        Ok(PyClassInitializer::from(PyFunctor { label: Mutex::new(label) })
+            .add_subclass(PyLawFunctor { f: Mutex::new(RLaw::RollingResistance { use_rolling_resistance }) })
+            .add_subclass(RollingResistanceLawPy))
     }
     /// Apply the rolling/twisting moments of Eq. (5).
     #[getter]
@@ -220,9 +160,7 @@ impl RollingResistanceLawPy {
     }
     #[setter]
     fn set_use_rolling_resistance(slf: PyRef<'_, Self>, v: bool) {
-        *slf.as_super().f.lock().unwrap() = RLaw::RollingResistance {
-            use_rolling_resistance: v,
-        };
+        *slf.as_super().f.lock().unwrap() = RLaw::RollingResistance { use_rolling_resistance: v };
     }
 }
 
@@ -249,17 +187,10 @@ impl PyEngine {
     fn new_detached(e: Engine, label: String, functors: Vec<Py<PyAny>>) -> Self {
         let mut slot = EngineSlot::new(e);
         slot.label = label;
-        PyEngine {
-            inner: Mutex::new(EngineInner::Detached(slot)),
-            functors,
-        }
+        PyEngine { inner: Mutex::new(EngineInner::Detached(slot)), functors }
     }
     /// Run `f` on the engine data (and the scene dimension).
-    pub fn with<R>(
-        &self,
-        py: Python<'_>,
-        f: impl FnOnce(&mut EngineSlot, usize) -> PyResult<R>,
-    ) -> PyResult<R> {
+    pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut EngineSlot, usize) -> PyResult<R>) -> PyResult<R> {
         let mut g = self.inner.lock().unwrap();
         match &mut *g {
             EngineInner::Detached(s) => f(s, 3),
@@ -289,12 +220,7 @@ fn vec_to_py(py: Python<'_>, v: &[f64; 3], dim: usize) -> PyResult<Py<PyAny>> {
     })
 }
 
-fn get_attr(
-    py: Python<'_>,
-    slot: &EngineSlot,
-    dim: usize,
-    name: &str,
-) -> PyResult<Option<Py<PyAny>>> {
+fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResult<Option<Py<PyAny>>> {
     let o = |x: Bound<'_, PyAny>| Some(x.unbind());
     Ok(match (name, &slot.engine) {
         ("dead", _) => o(slot.dead.into_pyobject(py)?.to_owned().into_any()),
@@ -305,15 +231,9 @@ fn get_attr(
         ("damping", Engine::Newton(n)) => o(n.damping.into_pyobject(py)?.into_any()),
         ("gravity", Engine::Newton(n)) => Some(vec_to_py(py, &n.gravity, dim)?),
         ("maxVelocitySq", Engine::Newton(n)) => o(n.max_velocity_sq.into_pyobject(py)?.into_any()),
-        ("quiet_system_flag", Engine::Newton(n)) => {
-            o(n.quiet_system_flag.into_pyobject(py)?.to_owned().into_any())
-        }
-        ("isSuperquadrics", Engine::Newton(n)) => {
-            o(n.is_superquadrics.into_pyobject(py)?.into_any())
-        }
-        ("exactAsphericalRot", Engine::Newton(_)) => {
-            o(true.into_pyobject(py)?.to_owned().into_any())
-        }
+        ("quiet_system_flag", Engine::Newton(n)) => o(n.quiet_system_flag.into_pyobject(py)?.to_owned().into_any()),
+        ("isSuperquadrics", Engine::Newton(n)) => o(n.is_superquadrics.into_pyobject(py)?.into_any()),
+        ("exactAsphericalRot", Engine::Newton(_)) => o(true.into_pyobject(py)?.to_owned().into_any()),
         ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
         (_, Engine::External { schedule: s, .. }) => match name {
             "iterPeriod" => o(s.iter_period.into_pyobject(py)?.into_any()),
@@ -333,9 +253,8 @@ fn get_attr(
 
 fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
     let num = |what: &str| -> PyResult<f64> {
-        let x: f64 = v.extract().map_err(|_| {
-            PyTypeError::new_err(format!("{what} must be a number, got {}", type_name(v)))
-        })?;
+        let x: f64 =
+            v.extract().map_err(|_| PyTypeError::new_err(format!("{what} must be a number, got {}", type_name(v))))?;
         finite(x, what)
     };
     match (name, &mut slot.engine) {
@@ -347,9 +266,7 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
         ("damping", Engine::Newton(n)) => {
             let d = num("damping")?;
             if !(0.0..1.0).contains(&d) {
-                return Err(PyValueError::new_err(format!(
-                    "damping = {d} is out of range: must be in [0, 1)"
-                )));
+                return Err(PyValueError::new_err(format!("damping = {d} is out of range: must be in [0, 1)")));
             }
             n.damping = d;
         }
@@ -379,20 +296,14 @@ fn nonneg(x: f64, what: &str) -> PyResult<f64> {
     if x >= 0.0 {
         Ok(x)
     } else {
-        Err(PyValueError::new_err(format!(
-            "{what} = {x} is out of range: must be >= 0"
-        )))
+        Err(PyValueError::new_err(format!("{what} = {x} is out of range: must be >= 0")))
     }
 }
 
 fn nonneg_int(v: &Bound<'_, PyAny>, what: &str) -> PyResult<u64> {
-    let x: i64 = v
-        .extract()
-        .map_err(|_| PyTypeError::new_err(format!("{what} must be an integer")))?;
+    let x: i64 = v.extract().map_err(|_| PyTypeError::new_err(format!("{what} must be an integer")))?;
     if x < 0 {
-        return Err(PyValueError::new_err(format!(
-            "{what} = {x} is out of range: must be >= 0"
-        )));
+        return Err(PyValueError::new_err(format!("{what} = {x} is out of range: must be >= 0")));
     }
     Ok(x as u64)
 }
@@ -415,9 +326,8 @@ impl PyEngine {
     }
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         self.with(py, |s, dim| {
-            get_attr(py, s, dim, name)?.ok_or_else(|| {
-                PyAttributeError::new_err(format!("{} has no attribute '{name}'", s.class_name()))
-            })
+            get_attr(py, s, dim, name)?
+                .ok_or_else(|| PyAttributeError::new_err(format!("{} has no attribute '{name}'", s.class_name())))
         })
     }
     fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
@@ -440,9 +350,7 @@ impl PyEngine {
         })
     }
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        self.with(py, |s, _| {
-            Ok(format!("<{} label='{}'>", s.class_name(), s.label))
-        })
+        self.with(py, |s, _| Ok(format!("<{} label='{}'>", s.class_name(), s.label)))
     }
 }
 
@@ -463,25 +371,16 @@ fn take_label(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(String, bool)> {
 }
 
 /// Apply the remaining keyword arguments as attributes (unknown ones are a TypeError).
-fn apply_kwargs(
-    eng: &mut PyEngine,
-    kwargs: Option<&Bound<'_, PyDict>>,
-    class: &str,
-    ignore: &[&str],
-) -> PyResult<()> {
+fn apply_kwargs(eng: &mut PyEngine, kwargs: Option<&Bound<'_, PyDict>>, class: &str, ignore: &[&str]) -> PyResult<()> {
     let Some(kw) = kwargs else { return Ok(()) };
-    let EngineInner::Detached(slot) = eng.inner.get_mut().unwrap() else {
-        unreachable!()
-    };
+    let EngineInner::Detached(slot) = eng.inner.get_mut().unwrap() else { unreachable!() };
     for (k, v) in kw.iter() {
         let name: String = k.extract()?;
         if ignore.contains(&name.as_str()) {
             continue;
         }
         if !set_attr(slot, &name, &v)? {
-            return Err(PyTypeError::new_err(format!(
-                "{class}() got an unexpected keyword argument '{name}'"
-            )));
+            return Err(PyTypeError::new_err(format!("{class}() got an unexpected keyword argument '{name}'")));
         }
     }
     Ok(())
@@ -511,25 +410,14 @@ impl PyForceResetter {
     #[new]
     #[pyo3(signature = (**kwargs))]
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
-        Ok(PyClassInitializer::from(detached(
-            Engine::ForceResetter,
-            kwargs,
-            "ForceResetter",
-            vec![],
-            &[],
-        )?)
-        .add_subclass(PyForceResetter))
+        Ok(PyClassInitializer::from(detached(Engine::ForceResetter, kwargs, "ForceResetter", vec![], &[])?)
+            .add_subclass(PyForceResetter))
     }
 }
 
 fn list_of<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Vec<Bound<'py, PyAny>>> {
     obj.try_iter()
-        .map_err(|_| {
-            PyTypeError::new_err(format!(
-                "{what} must be a list of functors, got {}",
-                type_name(obj)
-            ))
-        })?
+        .map_err(|_| PyTypeError::new_err(format!("{what} must be a list of functors, got {}", type_name(obj))))?
         .collect()
 }
 
@@ -573,10 +461,8 @@ impl PyCollider {
             "allowBiggerThanPeriod",
             "doSort",
         ];
-        Ok(
-            PyClassInitializer::from(detached(e, kwargs, "InsertionSortCollider", objs, &ignore)?)
-                .add_subclass(PyCollider),
-        )
+        Ok(PyClassInitializer::from(detached(e, kwargs, "InsertionSortCollider", objs, &ignore)?)
+            .add_subclass(PyCollider))
     }
 }
 
@@ -634,14 +520,8 @@ impl PyInteractionLoop {
             }
         }
         let e = Engine::InteractionLoop(InteractionLoop::new(g, p, l));
-        Ok(PyClassInitializer::from(detached(
-            e,
-            kwargs,
-            "InteractionLoop",
-            objs,
-            &["eraseIntsInLoop"],
-        )?)
-        .add_subclass(PyInteractionLoop))
+        Ok(PyClassInitializer::from(detached(e, kwargs, "InteractionLoop", objs, &["eraseIntsInLoop"])?)
+            .add_subclass(PyInteractionLoop))
     }
 }
 
@@ -658,23 +538,15 @@ impl PyNewton {
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         if !(damping.is_finite() && (0.0..1.0).contains(&damping)) {
-            return Err(PyValueError::new_err(format!(
-                "damping = {damping} is out of range: must be in [0, 1)"
-            )));
+            return Err(PyValueError::new_err(format!("damping = {damping} is out of range: must be in [0, 1)")));
         }
         let g = match gravity {
             Some(v) => gravity_from(v)?,
             None => [0.0; 3],
         };
         let e = Engine::Newton(NewtonIntegrator::new(damping, g));
-        Ok(PyClassInitializer::from(detached(
-            e,
-            kwargs,
-            "NewtonIntegrator",
-            vec![],
-            &["isSuperellipse", "mask"],
-        )?)
-        .add_subclass(PyNewton))
+        Ok(PyClassInitializer::from(detached(e, kwargs, "NewtonIntegrator", vec![], &["isSuperellipse", "mask"])?)
+            .add_subclass(PyNewton))
     }
 }
 
@@ -710,9 +582,7 @@ impl PyPyRunner {
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         if iterPeriod < 0 {
-            return Err(PyValueError::new_err(format!(
-                "iterPeriod = {iterPeriod} is out of range: must be >= 0"
-            )));
+            return Err(PyValueError::new_err(format!("iterPeriod = {iterPeriod} is out of range: must be >= 0")));
         }
         nonneg(finite(virtPeriod, "virtPeriod")?, "virtPeriod")?;
         nonneg(finite(realPeriod, "realPeriod")?, "realPeriod")?;
@@ -723,10 +593,7 @@ impl PyPyRunner {
                     .getattr("__name__")
                     .map(|n| n.to_string())
                     .unwrap_or_else(|_| c.repr().map(|r| r.to_string()).unwrap_or_default());
-                (
-                    format!("<callable {name}>"),
-                    Some(PyCommand::Callable(c.clone().unbind())),
-                )
+                (format!("<callable {name}>"), Some(PyCommand::Callable(c.clone().unbind())))
             }
             Some(c) => {
                 let s: String = c.extract().map_err(|_| {
@@ -735,11 +602,7 @@ impl PyPyRunner {
                         type_name(c)
                     ))
                 })?;
-                let code = py.import("builtins")?.getattr("compile")?.call1((
-                    s.as_str(),
-                    "<PyRunner>",
-                    "exec",
-                ))?;
+                let code = py.import("builtins")?.getattr("compile")?.call1((s.as_str(), "<PyRunner>", "exec"))?;
                 let globals = caller_globals(py)?;
                 (s, Some(PyCommand::Code(code.unbind(), globals)))
             }
@@ -747,17 +610,9 @@ impl PyPyRunner {
         let mut sched = PeriodicSchedule::new(iterPeriod as u64, virtPeriod, realPeriod);
         sched.n_do = nDo;
         sched.init_run = initRun;
-        let e = Engine::External {
-            schedule: sched,
-            command: text,
-        };
-        Ok(
-            PyClassInitializer::from(detached(e, kwargs, "PyRunner", vec![], &[])?).add_subclass(
-                PyPyRunner {
-                    cmd: Mutex::new(cmd),
-                },
-            ),
-        )
+        let e = Engine::External { schedule: sched, command: text };
+        Ok(PyClassInitializer::from(detached(e, kwargs, "PyRunner", vec![], &[])?)
+            .add_subclass(PyPyRunner { cmd: Mutex::new(cmd) }))
     }
 }
 
@@ -775,10 +630,7 @@ impl PyPyRunner {
             Some(PyCommand::Code(code, globals)) => {
                 let (code, globals) = (code.clone_ref(py), globals.clone_ref(py));
                 drop(g);
-                py.import("builtins")?
-                    .getattr("exec")?
-                    .call1((code, globals))
-                    .map(|_| ())
+                py.import("builtins")?.getattr("exec")?.call1((code, globals)).map(|_| ())
             }
         }
     }

@@ -64,11 +64,7 @@ pub struct SceneHandle {
 impl SceneHandle {
     /// A handle on an empty scene of dimension `dim`.
     pub fn new(dim: usize) -> Arc<Self> {
-        let scene = if dim == 2 {
-            AnyScene::D2(Scene::new())
-        } else {
-            AnyScene::D3(Scene::new())
-        };
+        let scene = if dim == 2 { AnyScene::D2(Scene::new()) } else { AnyScene::D3(Scene::new()) };
         Arc::new(SceneHandle {
             scene: Mutex::new(scene),
             stop: AtomicBool::new(false),
@@ -171,9 +167,9 @@ impl DimPy for D2 {
         Ok(a.into_pyobject(py)?.into_any().unbind())
     }
     fn a_from_py(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Self::A> {
-        let x: f64 = obj.extract().map_err(|_| {
-            pyo3::exceptions::PyTypeError::new_err(format!("{what}: expected a number (2D)"))
-        })?;
+        let x: f64 = obj
+            .extract()
+            .map_err(|_| pyo3::exceptions::PyTypeError::new_err(format!("{what}: expected a number (2D)")))?;
         super::values::finite(x, what)
     }
     fn r_to_py(py: Python<'_>, r: &Self::R) -> PyResult<Py<PyAny>> {
@@ -181,9 +177,7 @@ impl DimPy for D2 {
     }
     fn r_from_py(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Self::R> {
         let x: f64 = obj.extract().map_err(|_| {
-            pyo3::exceptions::PyTypeError::new_err(format!(
-                "{what}: expected an angle in radians (2D)"
-            ))
+            pyo3::exceptions::PyTypeError::new_err(format!("{what}: expected an angle in radians (2D)"))
         })?;
         Ok(nalgebra::UnitComplex::new(super::values::finite(x, what)?))
     }

@@ -33,14 +33,7 @@ pub struct PyFrictMat;
 #[pyclass(name = "RolFrictMat", module = "sudodem._core", extends = PyFrictMat)]
 pub struct PyRolFrictMat;
 
-const FRICT_ATTRS: &[&str] = &[
-    "young",
-    "poisson",
-    "frictionAngle",
-    "density",
-    "betan",
-    "betas",
-];
+const FRICT_ATTRS: &[&str] = &["young", "poisson", "frictionAngle", "density", "betan", "betas"];
 const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
 
 fn get_f(m: &Material, name: &str) -> Option<f64> {
@@ -99,11 +92,7 @@ fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
 }
 
 /// Build a material from keyword arguments (unknown names are a TypeError).
-fn from_kwargs(
-    mut m: Material,
-    kwargs: Option<&Bound<'_, PyDict>>,
-    class: &str,
-) -> PyResult<(Material, String)> {
+fn from_kwargs(mut m: Material, kwargs: Option<&Bound<'_, PyDict>>, class: &str) -> PyResult<(Material, String)> {
     let mut label = String::new();
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
@@ -112,19 +101,10 @@ fn from_kwargs(
                 label = v.extract()?;
                 continue;
             }
-            let x: f64 = v
-                .extract()
-                .map_err(|_| PyTypeError::new_err(format!("{class}: {name} must be a number")))?;
+            let x: f64 = v.extract().map_err(|_| PyTypeError::new_err(format!("{class}: {name} must be a number")))?;
             if !set_f(&mut m, &name, x) {
-                let allowed: Vec<&str> = FRICT_ATTRS
-                    .iter()
-                    .chain(if class == "RolFrictMat" {
-                        ROL_ATTRS
-                    } else {
-                        &[]
-                    })
-                    .copied()
-                    .collect();
+                let allowed: Vec<&str> =
+                    FRICT_ATTRS.iter().chain(if class == "RolFrictMat" { ROL_ATTRS } else { &[] }).copied().collect();
                 return Err(PyTypeError::new_err(format!(
                     "{class}: unknown attribute '{name}' (allowed: label, {})",
                     allowed.join(", ")
@@ -142,10 +122,8 @@ impl PyFrictMat {
     #[pyo3(signature = (**kwargs))]
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
         let (m, label) = from_kwargs(Material::Frict(FrictMat::default()), kwargs, "FrictMat")?;
-        Ok(PyClassInitializer::from(PyMaterial {
-            inner: Mutex::new(MatInner::Detached(m, label)),
-        })
-        .add_subclass(PyFrictMat))
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PyFrictMat))
     }
 }
 
@@ -154,26 +132,16 @@ impl PyRolFrictMat {
     #[new]
     #[pyo3(signature = (**kwargs))]
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
-        let (m, label) = from_kwargs(
-            Material::RolFrict(RolFrictMat::default()),
-            kwargs,
-            "RolFrictMat",
-        )?;
-        Ok(PyClassInitializer::from(PyMaterial {
-            inner: Mutex::new(MatInner::Detached(m, label)),
-        })
-        .add_subclass(PyFrictMat)
-        .add_subclass(PyRolFrictMat))
+        let (m, label) = from_kwargs(Material::RolFrict(RolFrictMat::default()), kwargs, "RolFrictMat")?;
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PyFrictMat)
+            .add_subclass(PyRolFrictMat))
     }
 }
 
 impl PyMaterial {
     /// Run `f` on the material data (locking the scene for attached materials).
-    pub fn with<R>(
-        &self,
-        py: Python<'_>,
-        f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>,
-    ) -> PyResult<R> {
+    pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>) -> PyResult<R> {
         let mut g = self.inner.lock().unwrap();
         match &mut *g {
             MatInner::Detached(m, l) => f(m, l),
@@ -195,20 +163,13 @@ impl PyMaterial {
 
     /// Create the Python object of the right class for a scene material.
     pub fn wrap(py: Python<'_>, m: &Material, inner: MatInner) -> PyResult<Py<PyAny>> {
-        let base = PyMaterial {
-            inner: Mutex::new(inner),
-        };
+        let base = PyMaterial { inner: Mutex::new(inner) };
         Ok(match m {
-            Material::Frict(_) => {
-                Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat))?.into_any()
+            Material::Frict(_) => Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat))?.into_any(),
+            Material::RolFrict(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat).add_subclass(PyRolFrictMat))?
+                    .into_any()
             }
-            Material::RolFrict(_) => Py::new(
-                py,
-                PyClassInitializer::from(base)
-                    .add_subclass(PyFrictMat)
-                    .add_subclass(PyRolFrictMat),
-            )?
-            .into_any(),
         })
     }
 }
@@ -237,24 +198,18 @@ impl PyMaterial {
     }
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<f64> {
         self.with(py, |m, _| {
-            get_f(m, name).ok_or_else(|| {
-                PyAttributeError::new_err(format!("material has no attribute '{name}'"))
-            })
+            get_f(m, name).ok_or_else(|| PyAttributeError::new_err(format!("material has no attribute '{name}'")))
         })
     }
     fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
         if name == "label" {
             return self.set_label(py, v.extract()?);
         }
-        let x: f64 = v
-            .extract()
-            .map_err(|_| PyTypeError::new_err(format!("{name} must be a number")))?;
+        let x: f64 = v.extract().map_err(|_| PyTypeError::new_err(format!("{name} must be a number")))?;
         self.with(py, |m, _| {
             let old = m.clone();
             if !set_f(m, name, x) {
-                return Err(PyAttributeError::new_err(format!(
-                    "material has no attribute '{name}'"
-                )));
+                return Err(PyAttributeError::new_err(format!("material has no attribute '{name}'")));
             }
             if let Err(e) = m.validate() {
                 *m = old;
@@ -278,22 +233,11 @@ impl PyMaterial {
         self.with(py, |m, l| {
             let names: Vec<&str> = FRICT_ATTRS
                 .iter()
-                .chain(if matches!(m, Material::RolFrict(_)) {
-                    ROL_ATTRS
-                } else {
-                    &[]
-                })
+                .chain(if matches!(m, Material::RolFrict(_)) { ROL_ATTRS } else { &[] })
                 .copied()
                 .collect();
-            let attrs: Vec<String> = names
-                .iter()
-                .map(|n| format!("{n}={}", get_f(m, n).unwrap()))
-                .collect();
-            Ok(format!(
-                "<{} #{id} '{l}' {}>",
-                m.kind().name(),
-                attrs.join(", ")
-            ))
+            let attrs: Vec<String> = names.iter().map(|n| format!("{n}={}", get_f(m, n).unwrap())).collect();
+            Ok(format!("<{} #{id} '{l}' {}>", m.kind().name(), attrs.join(", ")))
         })
     }
 }

@@ -123,9 +123,7 @@ impl Omega {
     #[pyo3(signature = (dim = 3))]
     fn new(dim: usize) -> PyResult<Self> {
         if dim != 2 && dim != 3 {
-            return Err(PyValueError::new_err(format!(
-                "dim = {dim} is out of range: must be 2 or 3"
-            )));
+            return Err(PyValueError::new_err(format!("dim = {dim} is out of range: must be 2 or 3")));
         }
         Ok(Omega { h: global(dim) })
     }
@@ -156,9 +154,7 @@ impl Omega {
     #[setter]
     fn set_dt(&self, py: Python<'_>, dt: f64) -> PyResult<()> {
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(PyValueError::new_err(format!(
-                "O.dt = {dt} is out of range: must be a finite number > 0"
-            )));
+            return Err(PyValueError::new_err(format!("O.dt = {dt} is out of range: must be a finite number > 0")));
         }
         let mut g = self.h.lock(py);
         crate::with_scene!(&mut *g, s, D => s.dt = dt);
@@ -201,13 +197,7 @@ impl Omega {
     /// The engine list.
     #[getter]
     fn engines(&self, py: Python<'_>) -> Vec<Py<PyAny>> {
-        self.h
-            .py_engines
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|e| e.clone_ref(py))
-            .collect()
+        self.h.py_engines.lock().unwrap().iter().map(|e| e.clone_ref(py)).collect()
     }
     #[setter]
     fn set_engines(&self, py: Python<'_>, list: &Bound<'_, PyAny>) -> PyResult<()> {
@@ -219,10 +209,7 @@ impl Omega {
         let mut slots = Vec::with_capacity(items.len());
         for (i, it) in items.iter().enumerate() {
             let e = it.cast::<PyEngine>().map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "O.engines[{i}] must be an engine, got {}",
-                    type_name(it)
-                ))
+                PyTypeError::new_err(format!("O.engines[{i}] must be an engine, got {}", type_name(it)))
             })?;
             slots.push(e.borrow().snapshot(py)?);
         }
@@ -289,7 +276,9 @@ impl Omega {
     fn run(&self, py: Python<'_>, nSteps: i64, wait: bool) -> PyResult<()> {
         if self.h.running.load(Ordering::SeqCst) {
             if wait {
-                return Err(PyRuntimeError::new_err("O.run(..., wait=True): a run is already in progress (O.wait() or O.pause() first)"));
+                return Err(PyRuntimeError::new_err(
+                    "O.run(..., wait=True): a run is already in progress (O.wait() or O.pause() first)",
+                ));
             }
             return Ok(());
         }
@@ -341,11 +330,7 @@ impl Omega {
         self.pause(py)?;
         self.detach_all(py);
         let mut g = self.h.lock(py);
-        *g = if self.h.dim == 2 {
-            AnyScene::D2(Scene::new())
-        } else {
-            AnyScene::D3(Scene::new())
-        };
+        *g = if self.h.dim == 2 { AnyScene::D2(Scene::new()) } else { AnyScene::D3(Scene::new()) };
         Ok(())
     }
 }
@@ -372,10 +357,7 @@ fn material_id(py: Python<'_>, h: &Arc<SceneHandle>, m: Option<&Py<PyAny>>) -> P
         )?;
         return Ok(id);
     };
-    let pm = m
-        .bind(py)
-        .cast::<PyMaterial>()
-        .map_err(|_| PyTypeError::new_err("material must be a Material"))?;
+    let pm = m.bind(py).cast::<PyMaterial>().map_err(|_| PyTypeError::new_err("material must be a Material"))?;
     let att = match &*pm.borrow().inner.lock().unwrap() {
         MatInner::Attached(hh, id) if Arc::ptr_eq(hh, h) => Some(*id),
         _ => None,
@@ -414,26 +396,18 @@ pub struct BodyContainer {
 
 impl BodyContainer {
     fn append_one(&self, py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<usize> {
-        let pb = obj.cast::<PyBody>().map_err(|_| {
-            PyTypeError::new_err(format!(
-                "O.bodies.append: expected a Body, got {}",
-                type_name(obj)
-            ))
-        })?;
+        let pb = obj
+            .cast::<PyBody>()
+            .map_err(|_| PyTypeError::new_err(format!("O.bodies.append: expected a Body, got {}", type_name(obj))))?;
         let pb = pb.borrow();
         let mut inner = pb.inner.lock().unwrap();
         let mat_obj = match &*inner {
             BodyInner::Attached(_, id) => {
-                return Err(PyValueError::new_err(format!(
-                    "this body is already in the scene as #{id}"
-                )))
+                return Err(PyValueError::new_err(format!("this body is already in the scene as #{id}")))
             }
             BodyInner::Own3(_, m) | BodyInner::Own2(_, m) => m.as_ref().map(|m| m.clone_ref(py)),
         };
-        let dim_ok = matches!(
-            (&*inner, self.h.dim),
-            (BodyInner::Own3(..), 3) | (BodyInner::Own2(..), 2)
-        );
+        let dim_ok = matches!((&*inner, self.h.dim), (BodyInner::Own3(..), 3) | (BodyInner::Own2(..), 2));
         if !dim_ok {
             return Err(PyTypeError::new_err(format!(
                 "O.bodies.append: a body of the other dimension cannot go into this {}D scene",
@@ -466,10 +440,7 @@ impl BodyContainer {
         F: Fn(&mut AnyScene) -> (usize, usize, Vec<f64>),
     {
         let (n, d, data) = f(&mut self.h.lock(py));
-        Array2::from_shape_vec((n, d), data)
-            .unwrap()
-            .into_pyarray(py)
-            .unbind()
+        Array2::from_shape_vec((n, d), data).unwrap().into_pyarray(py).unbind()
     }
 }
 
@@ -478,11 +449,7 @@ impl BodyContainer {
     /// Append a body or a list of bodies; returns the id or the list of ids.
     fn append(&self, py: Python<'_>, b: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         if b.cast::<PyBody>().is_ok() {
-            return Ok(self
-                .append_one(py, b)?
-                .into_pyobject(py)?
-                .into_any()
-                .unbind());
+            return Ok(self.append_one(py, b)?.into_pyobject(py)?.into_any().unbind());
         }
         let items: Vec<Bound<'_, PyAny>> = b
             .try_iter()
@@ -506,22 +473,14 @@ impl BodyContainer {
         let n = self.__len__(py) as isize;
         let k = if id < 0 { id + n } else { id };
         if !(0..n).contains(&k) {
-            return Err(PyIndexError::new_err(format!(
-                "body id {id} out of range (O has {n} bodies)"
-            )));
+            return Err(PyIndexError::new_err(format!("body id {id} out of range (O has {n} bodies)")));
         }
         Ok(PyBody::attached(self.h.clone(), k as usize))
     }
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let n = self.__len__(py);
-        let l: Vec<PyBody> = (0..n)
-            .map(|k| PyBody::attached(self.h.clone(), k))
-            .collect();
-        Ok(PyList::new(py, l)?
-            .into_any()
-            .try_iter()?
-            .into_any()
-            .unbind())
+        let l: Vec<PyBody> = (0..n).map(|k| PyBody::attached(self.h.clone(), k)).collect();
+        Ok(PyList::new(py, l)?.into_any().try_iter()?.into_any().unbind())
     }
     /// Positions of all bodies as an (N, dim) array.
     fn positions(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
@@ -538,7 +497,10 @@ impl BodyContainer {
     }
     /// Masses as an (N, 1) array.
     fn masses(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), 1, s.bodies.iter().map(|b| b.state.mass).collect())))
+        self.bulk(
+            py,
+            |g| crate::with_scene!(g, s, D => (s.bodies.len(), 1, s.bodies.iter().map(|b| b.state.mass).collect())),
+        )
     }
     /// Set all positions from an (N, dim) array.
     #[pyo3(name = "setPositions")]
@@ -553,13 +515,7 @@ impl BodyContainer {
 }
 
 impl BodyContainer {
-    fn set_bulk(
-        &self,
-        py: Python<'_>,
-        a: PyReadonlyArray2<'_, f64>,
-        what: &str,
-        pos: bool,
-    ) -> PyResult<()> {
+    fn set_bulk(&self, py: Python<'_>, a: PyReadonlyArray2<'_, f64>, what: &str, pos: bool) -> PyResult<()> {
         let a = a.as_array();
         let mut g = self.h.lock(py);
         crate::with_scene!(&mut *g, s, D => {
@@ -590,9 +546,7 @@ impl MaterialContainer {
         let (m, label) = match &*b.inner.lock().unwrap() {
             MatInner::Detached(m, l) => (m.clone(), l.clone()),
             MatInner::Attached(_, id) => {
-                return Err(PyValueError::new_err(format!(
-                    "this material is already in O.materials as #{id}"
-                )))
+                return Err(PyValueError::new_err(format!("this material is already in O.materials as #{id}")))
             }
         };
         let id = add_material(py, &self.h, m, label, Some(pm.clone().into_any().unbind()))?;
@@ -606,10 +560,7 @@ impl MaterialContainer {
     /// Append a material; returns its id.
     fn append(&self, py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<usize> {
         let pm = m.cast::<PyMaterial>().map_err(|_| {
-            PyTypeError::new_err(format!(
-                "O.materials.append: expected a Material, got {}",
-                type_name(m)
-            ))
+            PyTypeError::new_err(format!("O.materials.append: expected a Material, got {}", type_name(m)))
         })?;
         self.append_obj(py, pm)
     }
@@ -627,9 +578,7 @@ impl MaterialContainer {
         let n = mats.len() as isize;
         let k = if i < 0 { i + n } else { i };
         if !(0..n).contains(&k) {
-            return Err(PyIndexError::new_err(format!(
-                "material id {i} out of range (O has {n} materials)"
-            )));
+            return Err(PyIndexError::new_err(format!("material id {i} out of range (O has {n} materials)")));
         }
         Ok(mats[k as usize].clone_ref(py))
     }
@@ -640,19 +589,8 @@ impl MaterialContainer {
             .ok_or_else(|| PyKeyError::new_err(format!("no material labelled '{label}'")))
     }
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let l: Vec<Py<PyAny>> = self
-            .h
-            .py_materials
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|m| m.clone_ref(py))
-            .collect();
-        Ok(PyList::new(py, l)?
-            .into_any()
-            .try_iter()?
-            .into_any()
-            .unbind())
+        let l: Vec<Py<PyAny>> = self.h.py_materials.lock().unwrap().iter().map(|m| m.clone_ref(py)).collect();
+        Ok(PyList::new(py, l)?.into_any().try_iter()?.into_any().unbind())
     }
 }
 
@@ -664,9 +602,7 @@ pub struct ForceContainer {
 
 fn check_id(id: i64, n: usize) -> PyResult<usize> {
     if id < 0 || id as usize >= n {
-        return Err(PyIndexError::new_err(format!(
-            "body id {id} out of range (O has {n} bodies)"
-        )));
+        return Err(PyIndexError::new_err(format!("body id {id} out of range (O has {n} bodies)")));
     }
     Ok(id as usize)
 }
@@ -693,13 +629,7 @@ impl ForceContainer {
     }
     /// Add a force to body `id` for this step (or every step if `permanent`).
     #[pyo3(name = "addF", signature = (id, f, permanent = false))]
-    fn add_f(
-        &self,
-        py: Python<'_>,
-        id: i64,
-        f: &Bound<'_, PyAny>,
-        permanent: bool,
-    ) -> PyResult<()> {
+    fn add_f(&self, py: Python<'_>, id: i64, f: &Bound<'_, PyAny>, permanent: bool) -> PyResult<()> {
         let mut g = self.h.lock(py);
         crate::with_scene!(&mut *g, s, D => {
             let k = check_id(id, s.bodies.len())?;
@@ -711,13 +641,7 @@ impl ForceContainer {
     }
     /// Add a torque to body `id` for this step (or every step if `permanent`).
     #[pyo3(name = "addT", signature = (id, t, permanent = false))]
-    fn add_t(
-        &self,
-        py: Python<'_>,
-        id: i64,
-        t: &Bound<'_, PyAny>,
-        permanent: bool,
-    ) -> PyResult<()> {
+    fn add_t(&self, py: Python<'_>, id: i64, t: &Bound<'_, PyAny>, permanent: bool) -> PyResult<()> {
         let mut g = self.h.lock(py);
         crate::with_scene!(&mut *g, s, D => {
             let k = check_id(id, s.bodies.len())?;
@@ -754,10 +678,7 @@ impl ForceContainer {
             s.forces.resize(s.bodies.len());
             (s.bodies.len(), D::N, s.forces.fb.iter().flat_map(|x| x.0.to_vec()).collect::<Vec<f64>>())
         });
-        Array2::from_shape_vec((n, d), data)
-            .unwrap()
-            .into_pyarray(py)
-            .unbind()
+        Array2::from_shape_vec((n, d), data).unwrap().into_pyarray(py).unbind()
     }
 }
 
@@ -794,41 +715,20 @@ impl InteractionContainer {
     fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyTuple>) -> PyResult<PyInteraction> {
         let (a, b): (u32, u32) = key.extract()?;
         let found = crate::with_scene!(&mut *self.h.lock(py), s, D => s.interactions.get(a, b).map(|i| (i.id1, i.id2)));
-        let (a, b) = found.ok_or_else(|| {
-            PyIndexError::new_err(format!("no interaction between #{a} and #{b}"))
-        })?;
-        Ok(PyInteraction {
-            h: self.h.clone(),
-            a,
-            b,
-        })
+        let (a, b) = found.ok_or_else(|| PyIndexError::new_err(format!("no interaction between #{a} and #{b}")))?;
+        Ok(PyInteraction { h: self.h.clone(), a, b })
     }
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let pairs = real_pairs(&mut self.h.lock(py), None);
-        let l: Vec<PyInteraction> = pairs
-            .into_iter()
-            .map(|(a, b)| PyInteraction {
-                h: self.h.clone(),
-                a,
-                b,
-            })
-            .collect();
-        Ok(PyList::new(py, l)?
-            .into_any()
-            .try_iter()?
-            .into_any()
-            .unbind())
+        let l: Vec<PyInteraction> = pairs.into_iter().map(|(a, b)| PyInteraction { h: self.h.clone(), a, b }).collect();
+        Ok(PyList::new(py, l)?.into_any().try_iter()?.into_any().unbind())
     }
     /// Real interactions of body `id`.
     #[pyo3(name = "withBody")]
     fn with_body(&self, py: Python<'_>, id: u32) -> Vec<PyInteraction> {
         real_pairs(&mut self.h.lock(py), Some(id))
             .into_iter()
-            .map(|(a, b)| PyInteraction {
-                h: self.h.clone(),
-                a,
-                b,
-            })
+            .map(|(a, b)| PyInteraction { h: self.h.clone(), a, b })
             .collect()
     }
     /// Remove the interaction of a pair.
@@ -876,27 +776,19 @@ impl PyInteraction {
     #[getter]
     #[pyo3(name = "iterMadeReal")]
     fn iter_made_real(&self, py: Python<'_>) -> PyResult<i64> {
-        inter_get!(self, py, i, D => Ok(i.iter_made_real))
+        inter_get!(self, py, i, D => Ok(i.contact.as_ref().map(|c| c.iter_made_real).unwrap_or(-1)))
     }
     /// Contact geometry (`ScGeom`), None if not touching.
     #[getter]
     fn geom(&self, py: Python<'_>) -> PyResult<Option<ScGeom>> {
         let real = self.is_real(py)?;
-        Ok(real.then(|| ScGeom {
-            h: self.h.clone(),
-            a: self.a,
-            b: self.b,
-        }))
+        Ok(real.then(|| ScGeom { h: self.h.clone(), a: self.a, b: self.b }))
     }
     /// Contact physics (`FrictPhys`), None if not touching.
     #[getter]
     fn phys(&self, py: Python<'_>) -> PyResult<Option<FrictPhys>> {
         let real = self.is_real(py)?;
-        Ok(real.then(|| FrictPhys {
-            h: self.h.clone(),
-            a: self.a,
-            b: self.b,
-        }))
+        Ok(real.then(|| FrictPhys { h: self.h.clone(), a: self.a, b: self.b }))
     }
     fn __repr__(&self) -> String {
         format!("<Interaction #{}+#{}>", self.a, self.b)
@@ -992,10 +884,15 @@ fn phys_get<D: DimPy>(
 impl ScGeom {
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         inter_get!(self, py, i, D => {
-            let g = i.geom.as_ref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            let g = i.geom().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
             geom_get::<D>(py, g, name)
         })?
-        .ok_or_else(|| pyo3::exceptions::PyAttributeError::new_err(format!("ScGeom has no attribute '{name}' (has: {})", GEOM_ATTRS.join(", "))))
+        .ok_or_else(|| {
+            pyo3::exceptions::PyAttributeError::new_err(format!(
+                "ScGeom has no attribute '{name}' (has: {})",
+                GEOM_ATTRS.join(", ")
+            ))
+        })
     }
     fn __dir__(&self) -> Vec<&'static str> {
         GEOM_ATTRS.to_vec()
@@ -1006,10 +903,15 @@ impl ScGeom {
 impl FrictPhys {
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         inter_get!(self, py, i, D => {
-            let p = i.phys.as_ref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            let p = i.phys().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
             phys_get::<D>(py, p, name)
         })?
-        .ok_or_else(|| pyo3::exceptions::PyAttributeError::new_err(format!("FrictPhys has no attribute '{name}' (has: {})", PHYS_ATTRS.join(", "))))
+        .ok_or_else(|| {
+            pyo3::exceptions::PyAttributeError::new_err(format!(
+                "FrictPhys has no attribute '{name}' (has: {})",
+                PHYS_ATTRS.join(", ")
+            ))
+        })
     }
     fn __dir__(&self) -> Vec<&'static str> {
         PHYS_ATTRS.to_vec()
@@ -1017,15 +919,13 @@ impl FrictPhys {
     /// Only `tangensOfFrictionAngle` can be changed (SudoDEM scripts raise friction of existing contacts).
     fn __setattr__(&self, py: Python<'_>, name: &str, v: f64) -> PyResult<()> {
         if name != "tangensOfFrictionAngle" {
-            return Err(pyo3::exceptions::PyAttributeError::new_err(format!(
-                "FrictPhys.{name} is read-only"
-            )));
+            return Err(pyo3::exceptions::PyAttributeError::new_err(format!("FrictPhys.{name} is read-only")));
         }
         let v = finite(v, "tangensOfFrictionAngle")?;
         let mut g = self.h.lock(py);
         crate::with_scene!(&mut *g, s, D => {
             let i = s.interactions.get_mut(self.a, self.b).ok_or_else(|| PyValueError::new_err("the interaction no longer exists"))?;
-            if let Some(p) = i.phys.as_mut() { p.tan_phi = v; }
+            if let Some(c) = i.contact.as_mut() { c.phys.tan_phi = v; }
             Ok(())
         })
     }
@@ -1034,9 +934,9 @@ impl FrictPhys {
 // ---------------------------------------------------------------- body constructors
 
 fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
-    let pm = m.cast::<PyMaterial>().map_err(|_| {
-        PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m)))
-    })?;
+    let pm = m
+        .cast::<PyMaterial>()
+        .map_err(|_| PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m))))?;
     pm.borrow().with(py, |m, _| Ok(m.density()))
 }
 
@@ -1065,9 +965,7 @@ pub fn _sphere(
     };
     let mut b = crate::body::Body::new(crate::shape::Shape3::Sphere(shape), 0, st);
     finish_body(&mut b, dynamic, fixed, mask, color);
-    Ok(PyBody {
-        inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))),
-    })
+    Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))) })
 }
 
 /// A disk body, 2D (not yet in the scene).
@@ -1087,24 +985,15 @@ pub fn _disk(
 ) -> PyResult<PyBody> {
     let c = extract_arr::<2>(center, "center")?;
     if !(z_dim.is_finite() && z_dim > 0.0) {
-        return Err(PyValueError::new_err(format!(
-            "z_dim = {z_dim} is out of range: must be a finite number > 0"
-        )));
+        return Err(PyValueError::new_err(format!("z_dim = {z_dim} is out of range: must be a finite number > 0")));
     }
     let rho = mat_density(py, material)?;
     let shape = crate::shape::Sphere::new(radius).map_err(sim_err)?;
     let m = rho * shape.area() * z_dim;
-    let st = crate::body::State::<D2> {
-        pos: c.into(),
-        mass: m,
-        inertia: shape.disk_inertia(m),
-        ..Default::default()
-    };
+    let st = crate::body::State::<D2> { pos: c.into(), mass: m, inertia: shape.disk_inertia(m), ..Default::default() };
     let mut b = crate::body::Body::new(crate::shape::Shape2::Disk(shape), 0, st);
     finish_body(&mut b, dynamic, fixed, mask, color);
-    Ok(PyBody {
-        inner: std::sync::Mutex::new(BodyInner::Own2(b, Some(material.clone().unbind()))),
-    })
+    Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own2(b, Some(material.clone().unbind()))) })
 }
 
 /// A wall body (not yet in the scene); `dim` is 2 or 3.
@@ -1121,15 +1010,10 @@ pub fn _wall(
     color: Option<(f64, f64, f64)>,
 ) -> PyResult<PyBody> {
     if !(0..dim as i64).contains(&axis) {
-        return Err(PyValueError::new_err(format!(
-            "axis = {axis} is out of range: must be 0..{} ({dim}D)",
-            dim - 1
-        )));
+        return Err(PyValueError::new_err(format!("axis = {axis} is out of range: must be 0..{} ({dim}D)", dim - 1)));
     }
     if !(-1..=1).contains(&sense) {
-        return Err(PyValueError::new_err(format!(
-            "sense = {sense} is out of range: must be -1, 0 or 1"
-        )));
+        return Err(PyValueError::new_err(format!("sense = {sense} is out of range: must be -1, 0 or 1")));
     }
     let p: f64 = match position.extract::<f64>() {
         Ok(x) => x,
@@ -1151,9 +1035,7 @@ pub fn _wall(
         finish_body(&mut b, Some(false), true, mask, color);
         BodyInner::Own2(b, Some(material.clone().unbind()))
     };
-    Ok(PyBody {
-        inner: std::sync::Mutex::new(inner),
-    })
+    Ok(PyBody { inner: std::sync::Mutex::new(inner) })
 }
 
 fn gravity_of<D: Dim>(s: &Scene<D>) -> <D as Dim>::V {
@@ -1188,9 +1070,7 @@ pub fn _kinetic_energy(py: Python<'_>, dim: usize) -> f64 {
 #[pyo3(name = "setNumThreads")]
 pub fn set_num_threads(n: i64) -> PyResult<()> {
     if n < 1 {
-        return Err(PyValueError::new_err(format!(
-            "n = {n} is out of range: must be >= 1"
-        )));
+        return Err(PyValueError::new_err(format!("n = {n} is out of range: must be >= 1")));
     }
     crate::parallel::set_num_threads(n as usize);
     Ok(())

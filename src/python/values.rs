@@ -29,27 +29,18 @@ pub fn extract_arr<const N: usize>(obj: &Bound<'_, PyAny>, what: &str) -> PyResu
             // numpy arrays and other iterables
             let mut out = Vec::new();
             let it = obj.try_iter().map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "{what}: expected a sequence of {N} numbers, got {}",
-                    type_name(obj)
-                ))
+                PyTypeError::new_err(format!("{what}: expected a sequence of {N} numbers, got {}", type_name(obj)))
             })?;
             for x in it {
                 out.push(x?.extract::<f64>().map_err(|_| {
-                    PyTypeError::new_err(format!(
-                        "{what}: expected a sequence of {N} numbers, got {}",
-                        type_name(obj)
-                    ))
+                    PyTypeError::new_err(format!("{what}: expected a sequence of {N} numbers, got {}", type_name(obj)))
                 })?);
             }
             out
         }
     };
     if seq.len() != N {
-        return Err(PyValueError::new_err(format!(
-            "{what}: expected {N} components, got {}",
-            seq.len()
-        )));
+        return Err(PyValueError::new_err(format!("{what}: expected {N} components, got {}", seq.len())));
     }
     let mut r = [0.0; N];
     r.copy_from_slice(&seq);
@@ -60,9 +51,7 @@ fn check_finite_arr<const N: usize>(r: [f64; N], what: &str) -> PyResult<[f64; N
     if r.iter().all(|x| x.is_finite()) {
         Ok(r)
     } else {
-        Err(PyValueError::new_err(format!(
-            "{what}: components must be finite numbers (got {r:?})"
-        )))
+        Err(PyValueError::new_err(format!("{what}: components must be finite numbers (got {r:?})")))
     }
 }
 
@@ -71,18 +60,13 @@ pub fn finite(x: f64, what: &str) -> PyResult<f64> {
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(PyValueError::new_err(format!(
-            "{what} = {x} is out of range: must be a finite number"
-        )))
+        Err(PyValueError::new_err(format!("{what} = {x} is out of range: must be a finite number")))
     }
 }
 
 /// Python type name of an object (for messages).
 pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
-    obj.get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "?".into())
+    obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
 }
 
 macro_rules! vector_class {
@@ -214,13 +198,7 @@ vector_class!(Vector3, "Vector3", 3, [x = 0, y = 1, z = 2], {
     fn cross(&self, o: &Bound<'_, PyAny>) -> PyResult<Self> {
         let o = extract_arr::<3>(o, "other")?;
         let a = self.v;
-        Ok(Vector3 {
-            v: [
-                a[1] * o[2] - a[2] * o[1],
-                a[2] * o[0] - a[0] * o[2],
-                a[0] * o[1] - a[1] * o[0],
-            ],
-        })
+        Ok(Vector3 { v: [a[1] * o[2] - a[2] * o[1], a[2] * o[0] - a[0] * o[2], a[0] * o[1] - a[1] * o[0]] })
     }
     /// Unit vector along z.
     #[classattr]
@@ -247,9 +225,7 @@ pub fn extract_quat(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<nalgebra::Un
     let a = extract_arr::<4>(obj, what)?;
     let q = nalgebra::Quaternion::new(a[0], a[1], a[2], a[3]);
     if q.norm() == 0.0 {
-        return Err(PyValueError::new_err(format!(
-            "{what}: a zero quaternion is not a rotation"
-        )));
+        return Err(PyValueError::new_err(format!("{what}: a zero quaternion is not a rotation")));
     }
     Ok(nalgebra::UnitQuaternion::from_quaternion(q))
 }
@@ -260,26 +236,17 @@ impl Quaternion {
     #[pyo3(signature = (*args))]
     fn py_new(args: &Bound<'_, PyTuple>) -> PyResult<Self> {
         match args.len() {
-            0 => Ok(Quaternion {
-                q: nalgebra::UnitQuaternion::identity(),
-            }),
-            1 => Ok(Quaternion {
-                q: extract_quat(&args.get_item(0)?, "Quaternion")?,
-            }),
+            0 => Ok(Quaternion { q: nalgebra::UnitQuaternion::identity() }),
+            1 => Ok(Quaternion { q: extract_quat(&args.get_item(0)?, "Quaternion")? }),
             2 => {
                 let axis = extract_arr::<3>(&args.get_item(0)?, "axis")?;
                 let angle: f64 = args.get_item(1)?.extract()?;
                 let ax = nalgebra::Vector3::from(axis);
                 if ax.norm() == 0.0 {
-                    return Ok(Quaternion {
-                        q: nalgebra::UnitQuaternion::identity(),
-                    });
+                    return Ok(Quaternion { q: nalgebra::UnitQuaternion::identity() });
                 }
                 Ok(Quaternion {
-                    q: nalgebra::UnitQuaternion::from_axis_angle(
-                        &nalgebra::Unit::new_normalize(ax),
-                        angle,
-                    ),
+                    q: nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(ax), angle),
                 })
             }
             4 => {
@@ -287,9 +254,7 @@ impl Quaternion {
                 for (i, x) in a.iter_mut().enumerate() {
                     *x = args.get_item(i)?.extract()?;
                 }
-                Ok(Quaternion {
-                    q: extract_quat(PyTuple::new(args.py(), a)?.as_any(), "Quaternion")?,
-                })
+                Ok(Quaternion { q: extract_quat(PyTuple::new(args.py(), a)?.as_any(), "Quaternion")? })
             }
             k => Err(PyTypeError::new_err(format!(
                 "Quaternion() takes 0, 1, 2 (axis, angle) or 4 (w, x, y, z) arguments ({k} given)"
@@ -329,20 +294,13 @@ impl Quaternion {
     #[pyo3(name = "toAxisAngle")]
     fn to_axis_angle(&self) -> (Vector3, f64) {
         match self.q.axis_angle() {
-            Some((ax, ang)) => (
-                Vector3 {
-                    v: [ax.x, ax.y, ax.z],
-                },
-                ang,
-            ),
+            Some((ax, ang)) => (Vector3 { v: [ax.x, ax.y, ax.z] }, ang),
             None => (Vector3 { v: [1.0, 0.0, 0.0] }, 0.0),
         }
     }
     /// The inverse rotation.
     fn conjugate(&self) -> Self {
-        Quaternion {
-            q: self.q.inverse(),
-        }
+        Quaternion { q: self.q.inverse() }
     }
     /// The inverse rotation.
     fn inverse(&self) -> Self {
@@ -360,28 +318,18 @@ impl Quaternion {
     #[pyo3(name = "toRotationMatrix")]
     fn to_rotation_matrix(&self) -> Vec<Vec<f64>> {
         let m = self.q.to_rotation_matrix();
-        (0..3)
-            .map(|i| (0..3).map(|j| m[(i, j)]).collect())
-            .collect()
+        (0..3).map(|i| (0..3).map(|j| m[(i, j)]).collect()).collect()
     }
     fn __mul__<'py>(&self, py: Python<'py>, o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         if let Ok(q) = o.cast::<Quaternion>() {
-            return Ok(Bound::new(
-                py,
-                Quaternion {
-                    q: self.q * q.borrow().q,
-                },
-            )?
-            .into_any());
+            return Ok(Bound::new(py, Quaternion { q: self.q * q.borrow().q })?.into_any());
         }
         let v = extract_arr::<3>(o, "operand")?;
         let r = self.q * nalgebra::Vector3::from(v);
         Ok(Bound::new(py, Vector3 { v: [r.x, r.y, r.z] })?.into_any())
     }
     fn __eq__(&self, o: &Bound<'_, PyAny>) -> bool {
-        o.cast::<Quaternion>()
-            .map(|q| q.borrow().q == self.q)
-            .unwrap_or(false)
+        o.cast::<Quaternion>().map(|q| q.borrow().q == self.q).unwrap_or(false)
     }
     fn __repr__(&self) -> String {
         let (ax, ang) = self.to_axis_angle();
@@ -391,8 +339,6 @@ impl Quaternion {
     #[classattr]
     #[allow(non_snake_case)]
     fn Identity() -> Self {
-        Quaternion {
-            q: nalgebra::UnitQuaternion::identity(),
-        }
+        Quaternion { q: nalgebra::UnitQuaternion::identity() }
     }
 }

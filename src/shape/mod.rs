@@ -36,9 +36,7 @@ impl ShapeKind {
 }
 
 /// What the generic engine needs from the shape enum of a dimension.
-pub trait ShapeSet<D: Dim>:
-    Clone + Debug + Send + Sync + Serialize + DeserializeOwned + 'static
-{
+pub trait ShapeSet<D: Dim>: Clone + Debug + Send + Sync + Serialize + DeserializeOwned + 'static {
     /// The shape's kind.
     fn kind(&self) -> ShapeKind;
     /// Tight axis-aligned box of the shape placed at `pos` with orientation `ori` (may be
@@ -47,6 +45,11 @@ pub trait ShapeSet<D: Dim>:
     /// A characteristic radius (used for the relative Verlet distance and as the equivalent
     /// radius of the rolling resistance law, Eq. 5); `None` for unbounded shapes.
     fn radius(&self) -> Option<Real>;
+    /// Radius of a sphere about the body's position enclosing the shape (`None`: unbounded);
+    /// used to reject far pairs before the narrow phase.
+    fn bounding_radius(&self) -> Option<Real> {
+        self.radius()
+    }
     /// Shape colour (RGB in 0..1).
     fn color(&self) -> [Real; 3];
     /// Set the shape colour.

@@ -19,10 +19,7 @@ impl Sphere {
     /// A ball of the given radius (must be > 0).
     pub fn new(radius: Real) -> Result<Self, SimError> {
         check_positive("radius", radius)?;
-        Ok(Sphere {
-            radius,
-            color: [0.8, 0.8, 0.8],
-        })
+        Ok(Sphere { radius, color: [0.8, 0.8, 0.8] })
     }
     /// Tight bounding box at `pos`.
     pub fn aabb<D: Dim>(&self, pos: &D::V) -> Aabb<D> {
@@ -30,10 +27,7 @@ impl Sphere {
         for i in 0..D::N {
             r.set(i, self.radius);
         }
-        Aabb {
-            min: *pos - r,
-            max: *pos + r,
-        }
+        Aabb { min: *pos - r, max: *pos + r }
     }
     /// Volume of the sphere (3D).
     pub fn volume(&self) -> Real {

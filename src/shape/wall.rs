@@ -21,20 +21,12 @@ impl Wall {
     /// A wall normal to `axis` (< dimension), interacting on side `sense` ∈ {-1, 0, 1}.
     pub fn new(axis: usize, sense: i32, dim: usize) -> Result<Self, SimError> {
         if axis >= dim {
-            return Err(SimError::range(
-                "axis",
-                axis,
-                &format!("must be 0..{} ({}D)", dim - 1, dim),
-            ));
+            return Err(SimError::range("axis", axis, &format!("must be 0..{} ({}D)", dim - 1, dim)));
         }
         if !(-1..=1).contains(&sense) {
             return Err(SimError::range("sense", sense, "must be -1, 0 or 1"));
         }
-        Ok(Wall {
-            axis,
-            sense,
-            color: [0.6, 0.6, 0.6],
-        })
+        Ok(Wall { axis, sense, color: [0.6, 0.6, 0.6] })
     }
     /// Box of the wall: flat along its axis, unbounded along the others.
     pub fn aabb<D: Dim>(&self, pos: &D::V) -> Aabb<D> {
