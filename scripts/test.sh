@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Install sudodem (with its test tools) into ./.venv and run every test: Rust unit/integration
+# tests (cargo, release profile) and the Python tests (pytest).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+python3 -m venv .venv
+.venv/bin/pip install -q --upgrade pip
+.venv/bin/pip install -q ".[test]"
+cargo test --release
+.venv/bin/python -m pytest tests/python -q
