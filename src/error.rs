@@ -15,7 +15,9 @@ pub enum SimError {
     #[error("no Ip2 functor for the material pair ({0}, {1}) of bodies #{2} and #{3}: add {4} to the InteractionLoop")]
     MissingPhysFunctor(String, String, usize, usize, String),
     /// A contact physics occurs but no law handles it.
-    #[error("no Law2 functor for contacts of bodies #{0} and #{1}: add a law such as {2}")]
+    #[error(
+        "no Law2 functor for the contacts (e.g. of bodies #{0} and #{1}): add a law such as {2} to the InteractionLoop"
+    )]
     MissingLaw(usize, usize, String),
     /// A body's shape has no bounding functor in the collider.
     #[error("body #{0} has shape {1} but the collider has no {2} functor")]

@@ -178,6 +178,8 @@ pub trait Dim: 'static + Copy + Clone + Debug + Default + Send + Sync + PartialE
     fn integrate_rotation(q: &Self::R, w: &Self::A, dt: Real) -> Self::R;
     /// Renormalise (against round-off drift).
     fn renormalize(q: &mut Self::R);
+    /// Are all components of the rotation finite?
+    fn rot_is_finite(q: &Self::R) -> bool;
     /// Carry a tangential vector `t` of the old contact frame (normal `n_old`) into the new
     /// tangent plane of normal `n`, and spin it about `n` by the mean spin of the two bodies
     /// (`twist_angle` = dt · n·(ω1+ω2)/2). Its magnitude is kept (a rigid rotation).
@@ -266,6 +268,9 @@ impl Dim for D3 {
     }
     fn renormalize(q: &mut Quat) {
         q.renormalize();
+    }
+    fn rot_is_finite(q: &Quat) -> bool {
+        q.coords.iter().all(|x| x.is_finite())
     }
     fn rotate_tangential(t: &Vec3, n_old: &Vec3, n: &Vec3, twist_angle: Real) -> Vec3 {
         // Rotation taking n_old onto n, then the (small) twist about n; the result is put back
@@ -367,6 +372,9 @@ impl Dim for D2 {
     }
     fn renormalize(q: &mut UnitComplex<Real>) {
         q.renormalize();
+    }
+    fn rot_is_finite(q: &UnitComplex<Real>) -> bool {
+        q.re.is_finite() && q.im.is_finite()
     }
     fn rotate_tangential(t: &Vec2, n_old: &Vec2, n: &Vec2, _twist: Real) -> Vec2 {
         // In 2D the tangent is the normal turned by 90°: keep the signed component along it.

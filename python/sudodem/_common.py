@@ -51,7 +51,9 @@ def PWaveTimeStep(O):
             continue
         try:
             kn = m.Kn
-            best = min(best, (b.state.mass / kn) ** 0.5)
+            if kn > 0:
+                best = min(best, (b.state.mass / kn) ** 0.5)
         except AttributeError:
-            best = min(best, r * (m.density / m.young) ** 0.5)
+            if m.young > 0:
+                best = min(best, r * (m.density / m.young) ** 0.5)
     return best

@@ -94,8 +94,8 @@ impl InteractionLoop {
                 }
             }
         }
-        // Materials of bounded bodies.
-        let mut mats: Vec<(MaterialKind, usize)> = Vec::new();
+        // Materials of bounded bodies: the first two bodies of each material kind.
+        let mut mats: Vec<(MaterialKind, usize, Option<usize>)> = Vec::new();
         for b in bodies.iter().filter(|b| b.bounded) {
             let Some(m) = materials.get(b.material) else {
                 return Err(SimError::NotFound(format!(
@@ -105,12 +105,23 @@ impl InteractionLoop {
                     materials.len()
                 )));
             };
-            if !mats.iter().any(|e| e.0 == m.kind()) {
-                mats.push((m.kind(), b.id));
+            match mats.iter_mut().find(|e| e.0 == m.kind()) {
+                Some(e) => {
+                    e.2.get_or_insert(b.id);
+                }
+                None => mats.push((m.kind(), b.id, None)),
             }
         }
         for (i, a) in mats.iter().enumerate() {
             for b in &mats[i..] {
+                let (ida, idb) = if a.0 == b.0 {
+                    match a.2 {
+                        Some(second) => (a.1, second),
+                        None => continue,
+                    }
+                } else {
+                    (a.1, b.1)
+                };
                 if self.phys_for(a.0, b.0).is_none() {
                     let need = if a.0 == MaterialKind::RolFrict && b.0 == MaterialKind::RolFrict {
                         "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys()"
@@ -120,15 +131,18 @@ impl InteractionLoop {
                     return Err(SimError::MissingPhysFunctor(
                         a.0.name().into(),
                         b.0.name().into(),
-                        a.1,
-                        b.1,
+                        ida,
+                        idb,
                         need.into(),
                     ));
                 }
             }
         }
-        if self.law_functors.is_empty() && bodies.len() >= 2 {
-            return Err(SimError::MissingLaw(0, 1, "Law2_ScGeom_FrictPhys_CundallStrack()".into()));
+        if self.law_functors.is_empty() {
+            let mut ids = bodies.iter().filter(|b| b.bounded).map(|b| b.id);
+            if let (Some(a), Some(b)) = (ids.next(), ids.next()) {
+                return Err(SimError::MissingLaw(a, b, "Law2_ScGeom_FrictPhys_CundallStrack()".into()));
+            }
         }
         Ok(())
     }

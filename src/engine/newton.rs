@@ -56,6 +56,9 @@ impl NewtonIntegrator {
             if !body.dynamic {
                 st.pos += st.vel * dt;
                 st.ori = D::integrate_rotation(&st.ori, &st.ang_vel, dt);
+                if !(st.pos.is_finite() && D::rot_is_finite(&st.ori)) {
+                    bad.fetch_min(b, Ordering::Relaxed);
+                }
                 return;
             }
             if quiet {
@@ -96,7 +99,7 @@ impl NewtonIntegrator {
                 }
                 st.ori = D::integrate_rotation(&st.ori, &st.ang_vel, dt);
             }
-            if !(st.pos.is_finite() && st.vel.is_finite() && st.ang_vel.is_finite()) {
+            if !(st.pos.is_finite() && st.vel.is_finite() && st.ang_vel.is_finite() && D::rot_is_finite(&st.ori)) {
                 bad.fetch_min(b, Ordering::Relaxed);
             }
         });

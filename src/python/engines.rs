@@ -58,6 +58,10 @@ pub struct PyLawFunctor {
     pub f: Mutex<RLaw>,
 }
 
+/// Compatibility keywords and the values accepted for them.
+const UNSUPPORTED: &[(&str, fn(f64) -> bool)] =
+    &[("aabbEnlargeFactor", |x| x <= 1.0), ("interactionDetectionFactor", |x| x == 1.0)];
+
 fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
     let mut label = String::new();
     if let Some(kw) = kwargs {
@@ -67,6 +71,14 @@ fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str])
                 label = v.extract()?;
             } else if !allowed.contains(&name.as_str()) {
                 return Err(PyTypeError::new_err(format!("{class}() got an unexpected keyword argument '{name}'")));
+            } else if let Some(ok) = UNSUPPORTED.iter().find(|(n, _)| *n == name).map(|(_, ok)| ok) {
+                // Accepted for SudoDEM scripts, but only with the value that means "off".
+                let x: f64 = v.extract().unwrap_or(f64::NAN);
+                if !ok(x) {
+                    return Err(PyValueError::new_err(format!(
+                        "{class}: {name} = {x} is not supported yet (only its default)"
+                    )));
+                }
             }
         }
     }
@@ -206,6 +218,25 @@ impl PyEngine {
             }
         }
     }
+    /// Copy the current values of the functor objects into the engine (functors are values
+    /// the script may change after building the engine; taken into account at each `O.run`).
+    pub fn sync_functors(&self, py: Python<'_>) -> PyResult<()> {
+        if self.functors.is_empty() {
+            return Ok(());
+        }
+        let mut laws = vec![];
+        for f in &self.functors {
+            if let Ok(l) = f.bind(py).cast::<PyLawFunctor>() {
+                laws.push(*l.borrow().f.lock().unwrap());
+            }
+        }
+        self.with(py, |s, _| {
+            if let Engine::InteractionLoop(l) = &mut s.engine {
+                l.law_functors = laws;
+            }
+            Ok(())
+        })
+    }
     /// A copy of the engine data.
     pub fn snapshot(&self, py: Python<'_>) -> PyResult<EngineSlot> {
         self.with(py, |s, _| Ok(s.clone()))
@@ -330,15 +361,30 @@ impl PyEngine {
                 .ok_or_else(|| PyAttributeError::new_err(format!("{} has no attribute '{name}'", s.class_name())))
         })
     }
-    fn __setattr__(&self, py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn __setattr__(slf: &Bound<'_, Self>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+        let py = slf.py();
+        if name == "command" {
+            if let Ok(r) = slf.cast::<PyPyRunner>() {
+                let (text, cmd) = compile_command(py, Some(v))?;
+                *r.borrow().cmd.lock().unwrap() = cmd;
+                return slf.borrow().with(py, |s, _| {
+                    if let Engine::External { command, .. } = &mut s.engine {
+                        *command = text;
+                    }
+                    Ok(())
+                });
+            }
+        }
+        let this = slf.borrow();
+        let this = &*this;
         if name == "label" {
             let l: String = v.extract()?;
-            return self.with(py, |s, _| {
+            return this.with(py, |s, _| {
                 s.label = l;
                 Ok(())
             });
         }
-        self.with(py, |s, _| {
+        this.with(py, |s, _| {
             if set_attr(s, name, v)? {
                 Ok(())
             } else {
@@ -586,27 +632,7 @@ impl PyPyRunner {
         }
         nonneg(finite(virtPeriod, "virtPeriod")?, "virtPeriod")?;
         nonneg(finite(realPeriod, "realPeriod")?, "realPeriod")?;
-        let (text, cmd) = match command {
-            None => (String::new(), None),
-            Some(c) if c.is_callable() => {
-                let name = c
-                    .getattr("__name__")
-                    .map(|n| n.to_string())
-                    .unwrap_or_else(|_| c.repr().map(|r| r.to_string()).unwrap_or_default());
-                (format!("<callable {name}>"), Some(PyCommand::Callable(c.clone().unbind())))
-            }
-            Some(c) => {
-                let s: String = c.extract().map_err(|_| {
-                    PyTypeError::new_err(format!(
-                        "PyRunner: command must be a string or a callable, got {}",
-                        type_name(c)
-                    ))
-                })?;
-                let code = py.import("builtins")?.getattr("compile")?.call1((s.as_str(), "<PyRunner>", "exec"))?;
-                let globals = caller_globals(py)?;
-                (s, Some(PyCommand::Code(code.unbind(), globals)))
-            }
-        };
+        let (text, cmd) = compile_command(py, command)?;
         let mut sched = PeriodicSchedule::new(iterPeriod as u64, virtPeriod, realPeriod);
         sched.n_do = nDo;
         sched.init_run = initRun;
@@ -614,6 +640,29 @@ impl PyPyRunner {
         Ok(PyClassInitializer::from(detached(e, kwargs, "PyRunner", vec![], &[])?)
             .add_subclass(PyPyRunner { cmd: Mutex::new(cmd) }))
     }
+}
+
+/// The text and the runnable form of a PyRunner command (a string compiled in the caller's
+/// namespace, or a callable).
+fn compile_command(py: Python<'_>, command: Option<&Bound<'_, PyAny>>) -> PyResult<(String, Option<PyCommand>)> {
+    Ok(match command {
+        None => (String::new(), None),
+        Some(c) if c.is_callable() => {
+            let name = c
+                .getattr("__name__")
+                .map(|n| n.to_string())
+                .unwrap_or_else(|_| c.repr().map(|r| r.to_string()).unwrap_or_default());
+            (format!("<callable {name}>"), Some(PyCommand::Callable(c.clone().unbind())))
+        }
+        Some(c) => {
+            let s: String = c.extract().map_err(|_| {
+                PyTypeError::new_err(format!("PyRunner: command must be a string or a callable, got {}", type_name(c)))
+            })?;
+            let code = py.import("builtins")?.getattr("compile")?.call1((s.as_str(), "<PyRunner>", "exec"))?;
+            let globals = caller_globals(py)?;
+            (s, Some(PyCommand::Code(code.unbind(), globals)))
+        }
+    })
 }
 
 impl PyPyRunner {

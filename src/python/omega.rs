@@ -37,7 +37,24 @@ pub struct Omega {
     pub h: Arc<SceneHandle>,
 }
 
+thread_local! {
+    /// Set while this thread runs the simulation loop (a PyRunner called from it must not wait
+    /// for the loop to end).
+    static IN_DRIVE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Clears `running` (and the in-loop mark) however the loop ends, panics included.
+struct RunGuard<'a>(&'a SceneHandle);
+impl Drop for RunGuard<'_> {
+    fn drop(&mut self) {
+        IN_DRIVE.with(|f| f.set(false));
+        self.0.running.store(false, Ordering::SeqCst);
+    }
+}
+
 fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResult<()> {
+    IN_DRIVE.with(|f| f.set(true));
+    let _guard = RunGuard(h);
     loop {
         let r = {
             let mut g = h.lock_nogil();
@@ -68,6 +85,9 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResul
 
 impl Omega {
     fn wait_impl(&self, py: Python<'_>) -> PyResult<()> {
+        if IN_DRIVE.with(|f| f.get()) {
+            return Err(PyRuntimeError::new_err("O.wait() cannot be called from inside the running simulation (e.g. from a PyRunner); use O.pause() to stop it"));
+        }
         let t = self.h.thread.lock().unwrap().take();
         if let Some(t) = t {
             py.detach(|| {
@@ -288,13 +308,14 @@ impl Omega {
             let mut g = self.h.lock(py);
             Some(crate::with_scene!(&mut *g, s, D => s.iter) + nSteps as u64)
         };
+        for e in self.h.py_engines.lock().unwrap().iter() {
+            e.bind(py).cast::<PyEngine>()?.borrow().sync_functors(py)?;
+        }
         self.h.stop.store(false, Ordering::SeqCst);
         self.h.running.store(true, Ordering::SeqCst);
         if wait {
             let h = self.h.clone();
-            let r = py.detach(move || drive(&h, target, true));
-            self.h.running.store(false, Ordering::SeqCst);
-            return r;
+            return py.detach(move || drive(&h, target, true));
         }
         let h = self.h.clone();
         let t = std::thread::spawn(move || {
@@ -305,7 +326,6 @@ impl Omega {
                 });
                 *h.error.lock().unwrap() = Some(e);
             }
-            h.running.store(false, Ordering::SeqCst);
         });
         *self.h.thread.lock().unwrap() = Some(t);
         Ok(())
@@ -321,6 +341,10 @@ impl Omega {
     /// Stop a background run at the end of the current step.
     fn pause(&self, py: Python<'_>) -> PyResult<()> {
         self.h.stop.store(true, Ordering::SeqCst);
+        if IN_DRIVE.with(|f| f.get()) {
+            // Called by a PyRunner: the loop stops at the end of this step.
+            return Ok(());
+        }
         let r = self.wait_impl(py);
         self.h.stop.store(false, Ordering::SeqCst);
         r
@@ -460,6 +484,18 @@ impl BodyContainer {
                 ))
             })?
             .collect::<PyResult<_>>()?;
+        for (k, it) in items.iter().enumerate() {
+            let ok = it
+                .cast::<PyBody>()
+                .map(|b| !matches!(&*b.borrow().inner.lock().unwrap(), BodyInner::Attached(..)))
+                .unwrap_or(false);
+            if !ok {
+                return Err(PyTypeError::new_err(format!(
+                    "O.bodies.append: item {k} is not a Body that is free to append (got {})",
+                    type_name(it)
+                )));
+            }
+        }
         let mut ids = Vec::with_capacity(items.len());
         for it in &items {
             ids.push(self.append_one(py, it)?);
@@ -504,14 +540,26 @@ impl BodyContainer {
     }
     /// Set all positions from an (N, dim) array.
     #[pyo3(name = "setPositions")]
-    fn set_positions(&self, py: Python<'_>, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
-        self.set_bulk(py, a, "positions", true)
+    fn set_positions(&self, py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.set_bulk(py, as_f64_2d(py, a, "positions")?.extract()?, "positions", true)
     }
     /// Set all velocities from an (N, dim) array.
     #[pyo3(name = "setVelocities")]
-    fn set_velocities(&self, py: Python<'_>, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
-        self.set_bulk(py, a, "velocities", false)
+    fn set_velocities(&self, py: Python<'_>, a: &Bound<'_, PyAny>) -> PyResult<()> {
+        self.set_bulk(py, as_f64_2d(py, a, "velocities")?.extract()?, "velocities", false)
     }
+}
+
+/// Any array-like as a 2-D float64 numpy array.
+fn as_f64_2d<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let arr = np
+        .call_method1("asarray", (a, "float64"))
+        .map_err(|_| PyTypeError::new_err(format!("{what}: expected an (N, dim) array of numbers")))?;
+    if arr.getattr("ndim")?.extract::<usize>()? != 2 {
+        return Err(PyValueError::new_err(format!("{what}: expected a 2-D (N, dim) array")));
+    }
+    Ok(arr)
 }
 
 impl BodyContainer {

@@ -72,7 +72,7 @@ pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
 macro_rules! vector_class {
     ($name:ident, $pyname:literal, $n:expr, [$($comp:ident = $i:expr),*], { $($extra:tt)* }) => {
         /// A small fixed-size vector (minieigen-compatible subset).
-        #[pyclass(name = $pyname, module = "sudodem._core", from_py_object)]
+        #[pyclass(name = $pyname, module = "sudodem._core", from_py_object, sequence)]
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct $name {
             /// Components.
@@ -167,8 +167,18 @@ macro_rules! vector_class {
             fn min_coeff(&self) -> f64 { self.v.iter().cloned().fold(f64::INFINITY, f64::min) }
             /// Sum of components.
             fn sum(&self) -> f64 { self.v.iter().sum() }
-            /// Components as a tuple.
+            /// Components as a list.
             fn tolist(&self) -> Vec<f64> { self.v.to_vec() }
+            /// numpy conversion (`numpy.array(v)` gives a float array).
+            #[pyo3(signature = (dtype = None, copy = None))]
+            fn __array__<'py>(&self, py: Python<'py>, dtype: Option<Bound<'py, PyAny>>, copy: Option<bool>) -> PyResult<Bound<'py, PyAny>> {
+                let _ = copy;
+                let a = numpy::PyArray1::from_slice(py, &self.v).into_any();
+                match dtype {
+                    Some(d) => a.call_method1("astype", (d,)),
+                    None => Ok(a),
+                }
+            }
             fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Vec<f64>,))> {
                 Ok((py.get_type::<$name>().into_any(), (self.v.to_vec(),)))
             }
@@ -332,6 +342,9 @@ impl Quaternion {
         o.cast::<Quaternion>().map(|q| q.borrow().q == self.q).unwrap_or(false)
     }
     fn __repr__(&self) -> String {
+        if !self.q.coords.iter().all(|x| x.is_finite()) {
+            return format!("Quaternion(w={}, x={}, y={}, z={})", self.q.w, self.q.i, self.q.j, self.q.k);
+        }
         let (ax, ang) = self.to_axis_angle();
         format!("Quaternion(({},{},{}),{})", ax.v[0], ax.v[1], ax.v[2], ang)
     }

@@ -609,3 +609,54 @@ def test_unbalanced_force():
     O.dt = 1e-3
     O.step()
     assert math.isnan(utils.unbalancedForce())  # no contacts
+
+
+def test_contact_stiffness_from_two_materials():
+    # FrictMat: kn = 2 E1R1 E2R2 / (E1R1 + E2R2), ks the same with E*nu; friction: the smaller angle
+    a = FrictMat(young=1e7, poisson=0.3, frictionAngle=0.5, density=1000)
+    b = FrictMat(young=2e7, poisson=0.3, frictionAngle=0.2, density=1000)
+    O.bodies.append([sphere((0, 0, 0), 0.5, material=a, fixed=True), sphere((0.75, 0, 0), 0.3, material=b)])
+    O.engines = contact_engines(gravity=(0, 0, 0), rol=False)
+    O.dt = 1e-6
+    O.step()
+    i = O.interactions[0, 1]
+    e1r1, e2r2 = 1e7 * 0.5, 2e7 * 0.3
+    kn = 2 * e1r1 * e2r2 / (e1r1 + e2r2)
+    assert i.phys.kn == pytest.approx(kn, rel=1e-12)
+    assert i.phys.ks == pytest.approx(0.3 * kn, rel=1e-12)
+    assert i.phys.tangensOfFrictionAngle == pytest.approx(math.tan(0.2), rel=1e-12)
+    assert i.geom.penetrationDepth == pytest.approx(0.05, rel=1e-9)
+    assert tuple(i.geom.contactPoint) == pytest.approx((0.5 - 0.025, 0, 0), rel=1e-9)
+    assert i.phys.normalForce.norm() == pytest.approx(kn * 0.05, rel=1e-9)
+    # equal and opposite forces on the two bodies
+    assert tuple(O.forces.f(0) + O.forces.f(1)) == pytest.approx((0, 0, 0), abs=1e-9)
+    assert O.forces.f(1)[0] > 0  # pushed apart
+
+
+def test_rolfrict_stiffness_is_harmonic_mean_of_Kn():
+    a = RolFrictMat(Kn=1e8, Ks=5e7, frictionAngle=0.3, density=1000)
+    b = RolFrictMat(Kn=4e7, Ks=2e7, frictionAngle=0.3, density=1000)
+    O.bodies.append([sphere((0, 0, 0), 0.5, material=a, fixed=True), sphere((0.99, 0, 0), 0.5, material=b)])
+    O.engines = contact_engines(gravity=(0, 0, 0))
+    O.dt = 1e-6
+    O.step()
+    i = O.interactions[0, 1]
+    assert i.phys.kn == pytest.approx(2 * 1e8 * 4e7 / 1.4e8, rel=1e-12)
+    assert i.phys.ks == pytest.approx(2 * 5e7 * 2e7 / 7e7, rel=1e-12)
+
+
+def test_numpy_array_of_vectors():
+    # SudoDEM scripts do numpy.array(b.state.pos) (minieigen vectors are sequences)
+    a = np.array(Vector3(1, 2, 3))
+    assert a.shape == (3,) and a.dtype == np.float64
+    np.testing.assert_array_equal(a, [1, 2, 3])
+    np.testing.assert_array_equal(np.asarray(Vector3(4, 5, 6), dtype=float), [4, 5, 6])
+    assert np.array([Vector3(1, 2, 3), Vector3(4, 5, 6)]).shape == (2, 3)
+
+
+def test_aabb_extrema():
+    O.bodies.append([sphere((0, 0, 0), 1), sphere((3, -2, 5), 0.5), utils.wall(-7, axis=2)])
+    lo, hi = utils.aabbExtrema()
+    assert tuple(lo) == (-1, -2.5, -1) and tuple(hi) == (3.5, 1, 5.5)
+    lo, hi = utils.aabbExtrema(centers=True)
+    assert tuple(lo) == (0, -2, 0) and tuple(hi) == (3, 0, 5)

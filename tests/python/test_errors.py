@@ -324,6 +324,21 @@ def test_blow_up_raises_runtime_error_naming_a_body(dt):
     assert O.running is False
 
 
+def test_nonfinite_orientation_is_not_silent():
+    # |angVel| * dt overflows: the orientation becomes NaN; the run must not end silently
+    O.bodies.append(sphere((0, 0, 0), 1))
+    O.bodies[0].state.angVel = (0, 0, 1e200)
+    O.engines = [ForceResetter(), NewtonIntegrator(damping=0)]
+    O.dt = 1e200
+    try:
+        O.run(3, True)
+    except RuntimeError as e:
+        assert "#0" in str(e)
+        return
+    q = O.bodies[0].state.ori
+    assert all(math.isfinite(c) for c in (q.w, q.x, q.y, q.z)), "O.run ended normally with a NaN orientation"
+
+
 def test_stable_dt_does_not_raise():
     _listing1_scene(1e-4)
     O.run(1000, True)
