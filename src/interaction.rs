@@ -15,14 +15,19 @@ pub struct ContactGeom<D: Dim> {
     pub depth: Real,
     /// Contact point (midway between the two surface points).
     pub contact_point: D::V,
-    /// Deepest point of body 1 inside body 2 (on body 1's surface).
-    pub point1: D::V,
-    /// Deepest point of body 2 inside body 1 (on body 2's surface).
-    pub point2: D::V,
     /// Tangential relative displacement of this step (body 2 relative to body 1).
     pub shear_inc: D::V,
-    /// Radii of the two bodies for the rolling law (a wall takes the other body's radius).
-    pub radii: [Real; 2],
+}
+
+impl<D: Dim> ContactGeom<D> {
+    /// Deepest point of body 1 inside body 2 (on body 1's surface): c + n·d/2.
+    pub fn point1(&self) -> D::V {
+        self.contact_point + self.normal * (0.5 * self.depth)
+    }
+    /// Deepest point of body 2 inside body 1 (on body 2's surface): c − n·d/2.
+    pub fn point2(&self) -> D::V {
+        self.contact_point - self.normal * (0.5 * self.depth)
+    }
 }
 
 /// Per-step kinematics of a contact that the law needs but that is not kept.
@@ -67,12 +72,13 @@ pub struct ContactPhys<D: Dim> {
     pub betas: Real,
     /// Rolling resistance parameters (RolFrictPhys), if any.
     pub rolling: Option<RollingParams>,
-    /// Elastic normal force on body 2.
-    pub normal_force: D::V,
+    /// Radii of the two bodies as the contact saw them when it formed (a wall takes the other
+    /// body's radius).
+    pub radii: [Real; 2],
     /// Elastic (Coulomb-capped) shear force on body 2.
     pub shear_force: D::V,
-    /// Normal viscous force on body 2.
-    pub normal_viscous: D::V,
+    /// Normal viscous force on body 2 along the normal (the elastic one is kn·depth).
+    pub normal_viscous: Real,
     /// Tangential viscous force on body 2.
     pub shear_viscous: D::V,
     /// Rolling moment on body 2.
@@ -85,7 +91,15 @@ pub struct ContactPhys<D: Dim> {
 
 impl<D: Dim> ContactPhys<D> {
     /// Physics with the given parameters and zero forces.
-    pub fn new(kn: Real, ks: Real, tan_phi: Real, betan: Real, betas: Real, rolling: Option<RollingParams>) -> Self {
+    pub fn new(
+        kn: Real,
+        ks: Real,
+        tan_phi: Real,
+        betan: Real,
+        betas: Real,
+        rolling: Option<RollingParams>,
+        radii: [Real; 2],
+    ) -> Self {
         ContactPhys {
             kn,
             ks,
@@ -93,9 +107,9 @@ impl<D: Dim> ContactPhys<D> {
             betan,
             betas,
             rolling,
-            normal_force: D::V::zero(),
+            radii,
             shear_force: D::V::zero(),
-            normal_viscous: D::V::zero(),
+            normal_viscous: 0.0,
             shear_viscous: D::V::zero(),
             moment_bending: D::A::zero(),
             moment_twist: D::A::zero(),

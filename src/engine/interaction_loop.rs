@@ -176,25 +176,43 @@ impl InteractionLoop {
             if rs.is_finite() {
                 let d2 = (0..D::N).map(|d| (a[d] - b[d]) * (a[d] - b[d])).sum::<Real>();
                 if d2 >= rs * rs {
-                    i.contact = None;
+                    if i.contact.is_some() {
+                        i.contact = None;
+                    }
                     return;
                 }
             }
             update_interaction(this, i, bodies, materials, dt, iter, rolling);
         });
         self.spheres = spheres;
-        // Force assembly, serial in interaction order: every body receives its contributions in
-        // the same order whatever the number of threads (bit-identical results), and the
-        // contacts are read once, in sequence.
+        // Force assembly: every body receives its contributions in the order of the interaction
+        // list, whatever the number of threads (bit-identical results). Each worker owns a
+        // contiguous range of bodies and sweeps the list for the contacts touching its range.
+        let list = &scene.interactions.list;
         let fb = &mut scene.forces.fb;
-        for i in &scene.interactions.list {
-            if let Some(c) = &i.contact {
+        let nparts = if list.len() < PAR_MIN { 1 } else { rayon::current_num_threads().max(1) };
+        let chunk = fb.len().div_ceil(nparts).max(1);
+        let assemble = |part: usize, fbs: &mut [(D::V, D::A)]| {
+            let lo = part * chunk;
+            let hi = lo + fbs.len();
+            for i in list {
+                let Some(c) = &i.contact else { continue };
                 let (a, b) = (i.id1 as usize, i.id2 as usize);
-                fb[a].0 -= c.force;
-                fb[a].1 += c.torque1;
-                fb[b].0 += c.force;
-                fb[b].1 += c.torque2;
+                if (lo..hi).contains(&a) {
+                    fbs[a - lo].0 -= c.force;
+                    fbs[a - lo].1 += c.torque1;
+                }
+                if (lo..hi).contains(&b) {
+                    fbs[b - lo].0 += c.force;
+                    fbs[b - lo].1 += c.torque2;
+                }
             }
+        };
+        if nparts == 1 {
+            assemble(0, fb);
+        } else {
+            use rayon::prelude::*;
+            fb.par_chunks_mut(chunk).enumerate().for_each(|(p, fbs)| assemble(p, fbs));
         }
         Ok(())
     }
@@ -222,15 +240,7 @@ fn update_interaction<D: Dim>(
     let rel = v2 - v1;
     let n = t.normal;
     let vt = rel - n * rel.dot(&n);
-    let geom = ContactGeom {
-        normal: n,
-        depth: t.depth,
-        contact_point: c,
-        point1: t.point1,
-        point2: t.point2,
-        shear_inc: vt * dt,
-        radii: t.radii,
-    };
+    let geom = ContactGeom { normal: n, depth: t.depth, contact_point: c, shear_inc: vt * dt };
     let prev_normal = i.contact.as_ref().map(|c| c.geom.normal).unwrap_or(n);
     let kin = ContactKinematics {
         rel_vel: rel,

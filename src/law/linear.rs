@@ -42,8 +42,7 @@ pub fn apply<D: Dim>(
     if fn_el + fn_visc < 0.0 {
         fn_visc = -fn_el;
     }
-    p.normal_force = n * fn_el;
-    p.normal_viscous = n * fn_visc;
+    p.normal_viscous = fn_visc;
 
     // Shear: rotate the previous elastic shear force, add the increment, cap.
     let mut fs = D::rotate_tangential(&p.shear_force, &k.prev_normal, &n, k.twist_angle) - g.shear_inc * p.ks;

@@ -112,13 +112,13 @@ impl PhysFunctor {
                     roll_cap: if xi >= 0.0 { Some(0.25 * xi * beta_r * r) } else { None },
                     twist_cap: if eta_t >= 0.0 { eta_t * r } else { 0.65 * beta_t * tan_phi * r },
                 };
-                ContactPhys::new(kn, ks, tan_phi, betan, betas, Some(rolling))
+                ContactPhys::new(kn, ks, tan_phi, betan, betas, Some(rolling), radii)
             }
             _ => {
                 let (e1r1, e2r2) = (f1.young * radii[0], f2.young * radii[1]);
                 let kn = harmonic(e1r1, e2r2);
                 let ks = harmonic(e1r1 * f1.poisson, e2r2 * f2.poisson);
-                ContactPhys::new(kn, ks, tan_phi, betan, betas, None)
+                ContactPhys::new(kn, ks, tan_phi, betan, betas, None, radii)
             }
         }
     }

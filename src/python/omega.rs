@@ -885,30 +885,24 @@ const PHYS_ATTRS: &[&str] = &[
     "ktw",
 ];
 
-fn geom_get<D: DimPy>(
-    py: Python<'_>,
-    g: &crate::interaction::ContactGeom<D>,
-    name: &str,
-) -> PyResult<Option<Py<PyAny>>> {
+fn geom_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
+    let g = &c.geom;
     let f = |x: f64| -> PyResult<Py<PyAny>> { Ok(x.into_pyobject(py)?.into_any().unbind()) };
     Ok(Some(match name {
         "penetrationDepth" | "PenetrationDepth" => f(g.depth)?,
         "normal" => D::v_to_py(py, &g.normal)?,
         "contactPoint" => D::v_to_py(py, &g.contact_point)?,
-        "point1" => D::v_to_py(py, &g.point1)?,
-        "point2" => D::v_to_py(py, &g.point2)?,
+        "point1" => D::v_to_py(py, &g.point1())?,
+        "point2" => D::v_to_py(py, &g.point2())?,
         "shearInc" => D::v_to_py(py, &g.shear_inc)?,
-        "refR1" => f(g.radii[0])?,
-        "refR2" => f(g.radii[1])?,
+        "refR1" => f(c.phys.radii[0])?,
+        "refR2" => f(c.phys.radii[1])?,
         _ => return Ok(None),
     }))
 }
 
-fn phys_get<D: DimPy>(
-    py: Python<'_>,
-    p: &crate::interaction::ContactPhys<D>,
-    name: &str,
-) -> PyResult<Option<Py<PyAny>>> {
+fn phys_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
+    let p = &c.phys;
     let f = |x: f64| -> PyResult<Py<PyAny>> { Ok(x.into_pyobject(py)?.into_any().unbind()) };
     Ok(Some(match name {
         "kn" => f(p.kn)?,
@@ -916,9 +910,11 @@ fn phys_get<D: DimPy>(
         "tangensOfFrictionAngle" => f(p.tan_phi)?,
         "betan" => f(p.betan)?,
         "betas" => f(p.betas)?,
-        "normalForce" => D::v_to_py(py, &p.normal_force)?,
+        "normalForce" => D::v_to_py(py, &(c.geom.normal * (p.kn * c.geom.depth)))?,
         "shearForce" => D::v_to_py(py, &p.shear_force)?,
-        "normalViscous" => D::v_to_py(py, &p.normal_viscous)?,
+        "normalViscous" => D::v_to_py(py, &(c.geom.normal * p.normal_viscous))?,
+        "refR1" => f(p.radii[0])?,
+        "refR2" => f(p.radii[1])?,
         "shearViscous" => D::v_to_py(py, &p.shear_viscous)?,
         "moment_bending" => D::a_to_py(py, &p.moment_bending)?,
         "moment_twist" => D::a_to_py(py, &p.moment_twist)?,
@@ -932,8 +928,8 @@ fn phys_get<D: DimPy>(
 impl ScGeom {
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         inter_get!(self, py, i, D => {
-            let g = i.geom().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
-            geom_get::<D>(py, g, name)
+            let c = i.contact.as_deref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            geom_get::<D>(py, c, name)
         })?
         .ok_or_else(|| {
             pyo3::exceptions::PyAttributeError::new_err(format!(
@@ -951,8 +947,8 @@ impl ScGeom {
 impl FrictPhys {
     fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
         inter_get!(self, py, i, D => {
-            let p = i.phys().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
-            phys_get::<D>(py, p, name)
+            let c = i.contact.as_deref().ok_or_else(|| PyValueError::new_err("the contact is no longer real"))?;
+            phys_get::<D>(py, c, name)
         })?
         .ok_or_else(|| {
             pyo3::exceptions::PyAttributeError::new_err(format!(
