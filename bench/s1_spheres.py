@@ -61,6 +61,7 @@ def contacts():
 
 n = build()
 O.run(WARMUP, True)
+t_eng0 = [e.execTime for e in O.engines]
 c0 = contacts()
 t0, cp0 = time.perf_counter(), cpu()
 O.run(NSTEPS, True)
@@ -70,5 +71,6 @@ vmax = float(max((O.bodies.velocities()[5:] ** 2).sum(axis=1)) ** 0.5)
 res = dict(scene="S1", code="sudodem", threads=O.numThreads, nsteps=NSTEPS, warmup=WARMUP, wall_s=t1 - t0, cpu_s=cp1 - cp0,
            us_per_particle_step=1e6 * (t1 - t0) / (n * NSTEPS), us_per_particle_step_cpu=1e6 * (cp1 - cp0) / (n * NSTEPS),
            contacts_pp=c1[0], contacts_pw=c1[1], contacts_start=c0, vmax_end=vmax, unbalanced=utils.unbalancedForce())
+res["engine_ms_per_step"] = {e.__class__.__name__: (e.execTime - t0e) * 1e-6 / NSTEPS for e, t0e in zip(O.engines, t_eng0)}
 print("RESULT", json.dumps(res))
 sys.stdout.flush()

@@ -62,3 +62,18 @@ pub fn any(n: usize, threshold: usize, f: impl Fn(usize) -> bool + Sync + Send) 
         (0..n).into_par_iter().with_min_len(256).any(f)
     }
 }
+
+/// Parallel loop over a mutable slice whose closure returns a non-negative number; returns the
+/// maximum (order-independent, so the same for any number of threads).
+#[inline]
+pub fn for_each_mut_max<T: Send>(
+    items: &mut [T],
+    threshold: usize,
+    f: impl Fn(usize, &mut T) -> f64 + Sync + Send,
+) -> f64 {
+    if items.len() < threshold || rayon::current_num_threads() == 1 {
+        items.iter_mut().enumerate().map(|(i, x)| f(i, x)).fold(0.0, f64::max)
+    } else {
+        items.par_iter_mut().with_min_len(64).enumerate().map(|(i, x)| f(i, x)).reduce(|| 0.0, f64::max)
+    }
+}

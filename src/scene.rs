@@ -21,11 +21,30 @@ pub struct Forces<D: Dim> {
     /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
     pub perm: Vec<(D::V, D::A)>,
     any_perm: bool,
+    /// Forces of the real contacts of the last step, in interaction order (scratch buffer of
+    /// the interaction loop's force assembly).
+    #[serde(skip)]
+    pub records: Vec<ContactForce<D>>,
+}
+
+/// Force and torques a contact applies to its two bodies.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactForce<D: Dim> {
+    /// Body 1 (gets −force).
+    pub id1: u32,
+    /// Body 2 (gets +force).
+    pub id2: u32,
+    /// Force on body 2.
+    pub force: D::V,
+    /// Torque on body 1.
+    pub torque1: D::A,
+    /// Torque on body 2.
+    pub torque2: D::A,
 }
 
 impl<D: Dim> Default for Forces<D> {
     fn default() -> Self {
-        Forces { fb: vec![], perm: vec![], any_perm: false }
+        Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![] }
     }
 }
 
@@ -282,6 +301,7 @@ impl<D: Dim> Scene<D> {
                 if slot.dead {
                     continue;
                 }
+                let te = Instant::now();
                 match &mut slot.engine {
                     Engine::ForceResetter => {
                         self.forces.resize(self.bodies.len());
@@ -299,6 +319,7 @@ impl<D: Dim> Scene<D> {
                         continue;
                     }
                 }
+                slot.exec_time += te.elapsed().as_nanos() as u64;
                 slot.exec_count += 1;
             }
             self.engine_cursor = 0;

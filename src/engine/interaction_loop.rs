@@ -9,7 +9,7 @@ use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Dim, Linear, Real};
 use crate::parallel;
-use crate::scene::Scene;
+use crate::scene::{ContactForce, Scene};
 use crate::shape::{ShapeKind, ShapeSet};
 use serde::{Deserialize, Serialize};
 
@@ -170,7 +170,7 @@ impl InteractionLoop {
         });
         let this = &*self;
         let sph = &spheres;
-        parallel::for_each_mut(&mut scene.interactions.list, PAR_MIN, |_, i| {
+        let step = |i: &mut Interaction<D>| -> Option<ContactForce<D>> {
             let (a, b) = (&sph[i.id1 as usize], &sph[i.id2 as usize]);
             let rs = a[3] + b[3];
             if rs.is_finite() {
@@ -179,40 +179,31 @@ impl InteractionLoop {
                     if i.contact.is_some() {
                         i.contact = None;
                     }
-                    return;
+                    return None;
                 }
             }
-            update_interaction(this, i, bodies, materials, dt, iter, rolling);
-        });
-        self.spheres = spheres;
-        // Force assembly: every body receives its contributions in the order of the interaction
-        // list, whatever the number of threads (bit-identical results). Each worker owns a
-        // contiguous range of bodies and sweeps the list for the contacts touching its range.
-        let list = &scene.interactions.list;
-        let fb = &mut scene.forces.fb;
-        let nparts = if list.len() < PAR_MIN { 1 } else { rayon::current_num_threads().max(1) };
-        let chunk = fb.len().div_ceil(nparts).max(1);
-        let assemble = |part: usize, fbs: &mut [(D::V, D::A)]| {
-            let lo = part * chunk;
-            let hi = lo + fbs.len();
-            for i in list {
-                let Some(c) = &i.contact else { continue };
-                let (a, b) = (i.id1 as usize, i.id2 as usize);
-                if (lo..hi).contains(&a) {
-                    fbs[a - lo].0 -= c.force;
-                    fbs[a - lo].1 += c.torque1;
-                }
-                if (lo..hi).contains(&b) {
-                    fbs[b - lo].0 += c.force;
-                    fbs[b - lo].1 += c.torque2;
-                }
-            }
+            update_interaction(this, i, bodies, materials, dt, iter, rolling)
         };
-        if nparts == 1 {
-            assemble(0, fb);
+        // The forces of the real contacts, in interaction order (rayon's collect keeps it).
+        let records = &mut scene.forces.records;
+        records.clear();
+        let list = &mut scene.interactions.list;
+        if list.len() < PAR_MIN || rayon::current_num_threads() == 1 {
+            records.extend(list.iter_mut().filter_map(step));
         } else {
             use rayon::prelude::*;
-            fb.par_chunks_mut(chunk).enumerate().for_each(|(p, fbs)| assemble(p, fbs));
+            records.par_extend(list.par_iter_mut().with_min_len(256).filter_map(step));
+        }
+        self.spheres = spheres;
+        // Force assembly, serial over the compact records: every body receives its contributions
+        // in interaction order whatever the number of threads (bit-identical results).
+        let fb = &mut scene.forces.fb;
+        for r in records.iter() {
+            let (a, b) = (r.id1 as usize, r.id2 as usize);
+            fb[a].0 -= r.force;
+            fb[a].1 += r.torque1;
+            fb[b].0 += r.force;
+            fb[b].1 += r.torque2;
         }
         Ok(())
     }
@@ -227,11 +218,11 @@ fn update_interaction<D: Dim>(
     dt: Real,
     iter: i64,
     rolling: bool,
-) {
+) -> Option<ContactForce<D>> {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
     let Some(t) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state) else {
         i.contact = None;
-        return;
+        return None;
     };
     let (s1, s2) = (&b1.state, &b2.state);
     let c = t.contact_point;
@@ -255,7 +246,7 @@ fn update_interaction<D: Dim>(
         }
         None => {
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
-            let Some(pf) = lp.phys_for(m1.kind(), m2.kind()) else { return };
+            let pf = lp.phys_for(m1.kind(), m2.kind())?;
             i.contact.insert(Box::new(Contact {
                 phys: pf.make::<D>(m1, m2, t.radii),
                 geom,
@@ -276,4 +267,5 @@ fn update_interaction<D: Dim>(
     contact.force = out.force;
     contact.torque1 = out.torque1;
     contact.torque2 = out.torque2;
+    Some(ContactForce { id1: i.id1, id2: i.id2, force: out.force, torque1: out.torque1, torque2: out.torque2 })
 }

@@ -43,12 +43,14 @@ pub struct EngineSlot {
     pub dead: bool,
     /// Number of times it ran.
     pub exec_count: u64,
+    /// Total wall-clock time spent in it [ns].
+    pub exec_time: u64,
 }
 
 impl EngineSlot {
     /// A live, unlabelled engine.
     pub fn new(engine: Engine) -> Self {
-        EngineSlot { engine, label: String::new(), dead: false, exec_count: 0 }
+        EngineSlot { engine, label: String::new(), dead: false, exec_count: 0, exec_time: 0 }
     }
     /// SudoDEM class name of the engine.
     pub fn class_name(&self) -> &'static str {

@@ -51,7 +51,7 @@ impl NewtonIntegrator {
         let quiet = std::mem::take(&mut self.quiet_system_flag);
         let bad = AtomicUsize::new(usize::MAX);
         let forces = &scene.forces.fb;
-        parallel::for_each_mut(&mut scene.bodies, 1024, |b, body| {
+        let vmax2 = parallel::for_each_mut_max(&mut scene.bodies, 1024, |b, body| {
             let st = &mut body.state;
             if !body.dynamic {
                 st.pos += st.vel * dt;
@@ -59,7 +59,7 @@ impl NewtonIntegrator {
                 if !(st.pos.is_finite() && D::rot_is_finite(&st.ori)) {
                     bad.fetch_min(b, Ordering::Relaxed);
                 }
-                return;
+                return 0.0;
             }
             if quiet {
                 st.vel = D::V::zero();
@@ -102,6 +102,7 @@ impl NewtonIntegrator {
             if !(st.pos.is_finite() && st.vel.is_finite() && st.ang_vel.is_finite() && D::rot_is_finite(&st.ori)) {
                 bad.fetch_min(b, Ordering::Relaxed);
             }
+            st.vel.norm2()
         });
         let b = bad.into_inner();
         if b != usize::MAX {
@@ -110,8 +111,7 @@ impl NewtonIntegrator {
                 scene.iter
             )));
         }
-        self.max_velocity_sq =
-            scene.bodies.iter().filter(|b| b.dynamic).map(|b| b.state.vel.norm2()).fold(0.0, Real::max);
+        self.max_velocity_sq = vmax2;
         Ok(())
     }
 }

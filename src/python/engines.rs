@@ -256,6 +256,7 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
     Ok(match (name, &slot.engine) {
         ("dead", _) => o(slot.dead.into_pyobject(py)?.to_owned().into_any()),
         ("execCount", _) => o(slot.exec_count.into_pyobject(py)?.into_any()),
+        ("execTime", _) => o(slot.exec_time.into_pyobject(py)?.into_any()),
         ("verletDist", Engine::Collider(c)) => o(c.verlet_dist.into_pyobject(py)?.into_any()),
         ("numReinit", Engine::Collider(c)) => o(c.num_reinit.into_pyobject(py)?.into_any()),
         ("numUpdates", Engine::Collider(c)) => o(c.num_updates.into_pyobject(py)?.into_any()),
