@@ -190,11 +190,14 @@ pub struct Interactions<D: Dim> {
     /// The interactions, in a deterministic order.
     pub list: Vec<Interaction<D>>,
     index: FxHashMap<(u32, u32), u32>,
+    /// Insertions and removals since the list was last sorted.
+    #[serde(skip)]
+    changes: usize,
 }
 
 impl<D: Dim> Default for Interactions<D> {
     fn default() -> Self {
-        Interactions { list: vec![], index: FxHashMap::default() }
+        Interactions { list: vec![], index: FxHashMap::default(), changes: 0 }
     }
 }
 
@@ -231,6 +234,7 @@ impl<D: Dim> Interactions<D> {
         }
         self.index.insert(k, self.list.len() as u32);
         self.list.push(Interaction::new(id1, id2));
+        self.changes += 1;
         true
     }
     /// Remove the interaction of a pair (if any).
@@ -240,6 +244,7 @@ impl<D: Dim> Interactions<D> {
         };
         let i = i as usize;
         self.list.swap_remove(i);
+        self.changes += 1;
         if i < self.list.len() {
             let moved = &self.list[i];
             self.index.insert(pair_key(moved.id1, moved.id2), i as u32);
@@ -257,6 +262,19 @@ impl<D: Dim> Interactions<D> {
             self.list.iter().filter(|i| i.id1 == id || i.id2 == id).map(|i| (i.id1, i.id2)).collect();
         for (a, b) in pairs {
             self.erase(a, b);
+        }
+    }
+    /// Sort the interactions by body ids (neighbouring entries then touch neighbouring bodies
+    /// when ids follow space, which keeps the per-step sweep cache-friendly).
+    pub fn sort_by_ids(&mut self) {
+        self.list.sort_unstable_by_key(|i| pair_key(i.id1, i.id2));
+        self.rebuild_index();
+        self.changes = 0;
+    }
+    /// Sort again once an eighth of the list has changed since the last sort.
+    pub fn maybe_sort(&mut self) {
+        if self.changes > self.list.len() / 8 {
+            self.sort_by_ids();
         }
     }
     /// Rebuild the pair index after deserialisation.

@@ -149,6 +149,7 @@ impl InsertionSortCollider {
             }
         }
         self.update_infinite(bodies, inter);
+        inter.maybe_sort();
         Ok(())
     }
 
@@ -302,6 +303,7 @@ impl InsertionSortCollider {
         }
         self.st.ready = true;
         self.update_infinite(bodies, inter);
+        inter.sort_by_ids();
         Ok(())
     }
 }
