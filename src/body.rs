@@ -115,11 +115,23 @@ pub struct Body<D: Dim> {
     pub aspherical: bool,
     /// Group mask: two bodies interact only if their masks share a bit.
     pub mask: i32,
+    /// Erased from the scene (`O.bodies.erase(id)`): its id stays reserved, it takes no part.
+    pub erased: bool,
 }
 
 impl<D: Dim> Body<D> {
     /// A dynamic, bounded body of mask 1 with the given shape, material and state.
     pub fn new(shape: D::Shape, material: usize, state: State<D>) -> Self {
-        Body { id: usize::MAX, shape, material, state, dynamic: true, bounded: true, aspherical: false, mask: 1 }
+        Body {
+            id: usize::MAX,
+            shape,
+            material,
+            state,
+            dynamic: true,
+            bounded: true,
+            aspherical: false,
+            mask: 1,
+            erased: false,
+        }
     }
 }

@@ -201,6 +201,25 @@ impl<D: Dim> Scene<D> {
         Ok(self.bodies.len() - 1)
     }
 
+    /// Erase body `id`: it keeps its id (ids are never reused) but leaves every interaction
+    /// and takes no further part in the simulation.
+    pub fn erase_body(&mut self, id: usize) -> Result<(), SimError> {
+        let Some(b) = self.bodies.get_mut(id) else {
+            return Err(SimError::range("id", id, &format!("must be a body id (0..{})", self.bodies.len())));
+        };
+        if b.erased {
+            return Err(SimError::Invalid(format!("body #{id} is already erased")));
+        }
+        b.erased = true;
+        b.bounded = false;
+        b.dynamic = false;
+        b.state.vel = D::V::zero();
+        b.state.ang_vel = D::A::zero();
+        self.interactions.erase_body(id as u32);
+        self.bodies_version += 1;
+        Ok(())
+    }
+
     /// Tell the engines that bodies changed in a way they must notice (shape, mask, bounded).
     pub fn bodies_changed(&mut self) {
         self.bodies_version += 1;

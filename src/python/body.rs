@@ -320,7 +320,13 @@ impl PyState {
     fn __dir__(&self) -> Vec<&'static str> {
         let mut v = STATE_ATTRS.to_vec();
         v.push("displ");
+        v.push("rot");
         v
+    }
+    /// Rotation from `refOri` as a rotation vector (axis·angle; the angle in 2D).
+    fn rot(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let b = self.body.borrow(py);
+        body_do!(b, py, body, D => <D as DimPy>::rot_delta_py(py, &body.state.ori, &body.state.ref_ori))
     }
     /// Displacement from `refPos`.
     fn displ(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {

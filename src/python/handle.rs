@@ -123,6 +123,8 @@ pub trait DimPy: Dim {
     fn r_to_py(py: Python<'_>, r: &Self::R) -> PyResult<Py<PyAny>>;
     /// An orientation from Python.
     fn r_from_py(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Self::R>;
+    /// Rotation from `r0` to `r` as a rotation vector (3D: axis·angle; 2D: the angle).
+    fn rot_delta_py(py: Python<'_>, r: &Self::R, r0: &Self::R) -> PyResult<Py<PyAny>>;
     /// Components of a vector as a slice-like array of length 3 (2D pads with 0).
     fn v3(v: &Self::V) -> [Real; 3];
     /// Components of an angular quantity padded to 3 (2D: (0, 0, w)).
@@ -147,6 +149,10 @@ impl DimPy for D3 {
     }
     fn r_from_py(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Self::R> {
         extract_quat(obj, what)
+    }
+    fn rot_delta_py(py: Python<'_>, r: &Self::R, r0: &Self::R) -> PyResult<Py<PyAny>> {
+        let d = (r * r0.inverse()).scaled_axis();
+        Self::v_to_py(py, &d)
     }
     fn v3(v: &Self::V) -> [Real; 3] {
         [v.x, v.y, v.z]
@@ -180,6 +186,9 @@ impl DimPy for D2 {
             pyo3::exceptions::PyTypeError::new_err(format!("{what}: expected an angle in radians (2D)"))
         })?;
         Ok(nalgebra::UnitComplex::new(super::values::finite(x, what)?))
+    }
+    fn rot_delta_py(py: Python<'_>, r: &Self::R, r0: &Self::R) -> PyResult<Py<PyAny>> {
+        Ok((r * r0.inverse()).angle().into_pyobject(py)?.into_any().unbind())
     }
     fn v3(v: &Self::V) -> [Real; 3] {
         [v.x, v.y, 0.0]

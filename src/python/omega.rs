@@ -511,11 +511,22 @@ impl BodyContainer {
         if !(0..n).contains(&k) {
             return Err(PyIndexError::new_err(format!("body id {id} out of range (O has {n} bodies)")));
         }
+        let erased = crate::with_scene!(&mut *self.h.lock(py), s, D => s.bodies[k as usize].erased);
+        if erased {
+            return Err(PyIndexError::new_err(format!("body #{k} was erased")));
+        }
         Ok(PyBody::attached(self.h.clone(), k as usize))
     }
+    /// Erase body `id` (its id is not reused; its interactions go away).
+    fn erase(&self, py: Python<'_>, id: i64) -> PyResult<()> {
+        if id < 0 {
+            return Err(PyValueError::new_err(format!("id = {id} is out of range: must be a body id >= 0")));
+        }
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.erase_body(id as usize)).map_err(sim_err)
+    }
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let n = self.__len__(py);
-        let l: Vec<PyBody> = (0..n).map(|k| PyBody::attached(self.h.clone(), k)).collect();
+        let alive: Vec<usize> = crate::with_scene!(&mut *self.h.lock(py), s, D => s.bodies.iter().filter(|b| !b.erased).map(|b| b.id).collect());
+        let l: Vec<PyBody> = alive.into_iter().map(|k| PyBody::attached(self.h.clone(), k)).collect();
         Ok(PyList::new(py, l)?.into_any().try_iter()?.into_any().unbind())
     }
     /// Positions of all bodies as an (N, dim) array.
