@@ -2,10 +2,16 @@
 //! ([`Shape3`], [`Shape2`]), the [`ShapeKind`] tag used by the functor dispatch, and the
 //! [`ShapeSet`] trait the generic engine uses.
 
+pub mod mass;
+mod poly_superellipsoid;
 mod sphere;
+mod superellipsoid;
 mod wall;
 
+pub use mass::MassProperties;
+pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
 pub use sphere::Sphere;
+pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
 pub use wall::Wall;
 
 use crate::collider::Aabb;

@@ -1,0 +1,205 @@
+//! Poly-superellipsoid (Eqs. 7–9 of the SudoDEM paper): eight superellipsoid octant pieces with
+//! the half-lengths `rx±, ry±, rz±` (`+` on the positive side of each axis, Eq. 8) and common
+//! squareness `eps1`, `eps2`.
+//!
+//! The pieces join with a continuous tangent plane (the normal component across a coordinate plane
+//! vanishes on both sides), so the shape is convex and smooth for `eps` in `(0, 2)`; the accepted
+//! interval is [`EPS_MIN`](crate::shape::EPS_MIN), [`EPS_MAX`](crate::shape::EPS_MAX) for the reasons given in [`crate::shape::Superellipsoid`]'s
+//! module. Its mass centre is not the geometric centre (the origin of Eq. 7) and its inertia
+//! tensor about the mass centre is in general not diagonal in the shape frame: for
+//! `rx+ ≠ rx-` and `ry+ ≠ ry-` the product `∫ (x-cx)(y-cy) dV` does not vanish.
+
+use crate::collider::Aabb;
+use crate::error::{check_positive, SimError};
+use crate::math::{Quat, Real, Vec3, D3};
+use crate::shape::mass::MassProperties;
+use crate::shape::superellipsoid::{aabb_from_support, check_eps, Octants, PrincipalCurvatures};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Plain parameters of a [`PolySuperellipsoid`] (its serialised form; deserialising validates them).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PolySuperellipsoidSpec {
+    /// `[rx+, rx-]`.
+    pub rx: [Real; 2],
+    /// `[ry+, ry-]`.
+    pub ry: [Real; 2],
+    /// `[rz+, rz-]`.
+    pub rz: [Real; 2],
+    /// Squareness `eps1` of Eq. (7).
+    pub eps1: Real,
+    /// Squareness `eps2` of Eq. (7).
+    pub eps2: Real,
+    /// Display colour.
+    pub color: [Real; 3],
+}
+
+/// A poly-superellipsoid, Eqs. (7)–(8). Mass properties are computed once at construction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "PolySuperellipsoidSpec", into = "PolySuperellipsoidSpec")]
+pub struct PolySuperellipsoid {
+    plus: Vec3,
+    minus: Vec3,
+    oct: Octants,
+    mass: MassProperties,
+    /// Display colour.
+    pub color: [Real; 3],
+}
+
+impl TryFrom<PolySuperellipsoidSpec> for PolySuperellipsoid {
+    type Error = SimError;
+    fn try_from(s: PolySuperellipsoidSpec) -> Result<Self, SimError> {
+        let mut sh = PolySuperellipsoid::new(s.rx, s.ry, s.rz, s.eps1, s.eps2)?;
+        sh.color = s.color;
+        Ok(sh)
+    }
+}
+
+impl From<PolySuperellipsoid> for PolySuperellipsoidSpec {
+    fn from(s: PolySuperellipsoid) -> Self {
+        PolySuperellipsoidSpec {
+            rx: s.rx(),
+            ry: s.ry(),
+            rz: s.rz(),
+            eps1: s.oct.eps1,
+            eps2: s.oct.eps2,
+            color: s.color,
+        }
+    }
+}
+
+impl PolySuperellipsoid {
+    /// The poly-superellipsoid of Eqs. (7)–(8) with `rx = [rx+, rx-]`, `ry = [ry+, ry-]`,
+    /// `rz = [rz+, rz-]`. Errors: a half-length not finite and > 0 (named `rx+`, `rx-`, …), or
+    /// `eps1`, `eps2` outside [`EPS_MIN`](crate::shape::EPS_MIN), [`EPS_MAX`](crate::shape::EPS_MAX).
+    pub fn new(rx: [Real; 2], ry: [Real; 2], rz: [Real; 2], eps1: Real, eps2: Real) -> Result<Self, SimError> {
+        for (name, r) in [("rx", rx), ("ry", ry), ("rz", rz)] {
+            check_positive(&format!("{name}+"), r[0])?;
+            check_positive(&format!("{name}-"), r[1])?;
+        }
+        check_eps("eps1", eps1)?;
+        check_eps("eps2", eps2)?;
+        let plus = Vec3::new(rx[0], ry[0], rz[0]);
+        let minus = Vec3::new(rx[1], ry[1], rz[1]);
+        let mass = MassProperties::from_octants(&plus, &minus, eps1, eps2);
+        Ok(PolySuperellipsoid { plus, minus, oct: Octants::new(eps1, eps2), mass, color: [0.8, 0.8, 0.8] })
+    }
+
+    /// The poly-superellipsoid of Eq. (9): principal lengths `l = [lx, ly, lz]` (finite, > 0) and
+    /// principal eccentricities `e = [ex, ey, ez]` in the open interval (0, 1), giving
+    /// `r+ = l e`, `r- = l (1 - e)` on each axis. Errors name `lx`…, `ex`…, `eps1`, `eps2`.
+    pub fn from_principal(
+        lengths: [Real; 3],
+        eccentricities: [Real; 3],
+        eps1: Real,
+        eps2: Real,
+    ) -> Result<Self, SimError> {
+        let mut rs = [[0.0; 2]; 3];
+        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+            check_positive(&format!("l{axis}"), lengths[i])?;
+            let e = eccentricities[i];
+            if !(e.is_finite() && e > 0.0 && e < 1.0) {
+                return Err(SimError::range(&format!("e{axis}"), e, "must be in the open interval (0, 1)"));
+            }
+            rs[i] = [lengths[i] * e, lengths[i] * (1.0 - e)];
+        }
+        Self::new(rs[0], rs[1], rs[2], eps1, eps2)
+    }
+
+    /// `[rx+, rx-]`.
+    pub fn rx(&self) -> [Real; 2] {
+        [self.plus.x, self.minus.x]
+    }
+    /// `[ry+, ry-]`.
+    pub fn ry(&self) -> [Real; 2] {
+        [self.plus.y, self.minus.y]
+    }
+    /// `[rz+, rz-]`.
+    pub fn rz(&self) -> [Real; 2] {
+        [self.plus.z, self.minus.z]
+    }
+    /// Half-lengths on the positive sides `(rx+, ry+, rz+)`.
+    pub fn radii_plus(&self) -> Vec3 {
+        self.plus
+    }
+    /// Half-lengths on the negative sides `(rx-, ry-, rz-)`.
+    pub fn radii_minus(&self) -> Vec3 {
+        self.minus
+    }
+    /// Squareness `eps1` of Eq. (7).
+    pub fn eps1(&self) -> Real {
+        self.oct.eps1
+    }
+    /// Squareness `eps2` of Eq. (7).
+    pub fn eps2(&self) -> Real {
+        self.oct.eps2
+    }
+
+    /// Inside–outside function, the left side of Eq. (7) with the half-lengths of Eq. (8) chosen
+    /// by the signs of `x`: `< 1` inside, `= 1` on the surface.
+    pub fn inside_outside(&self, x: &Vec3) -> Real {
+        self.oct.inside_outside(&self.plus, &self.minus, x)
+    }
+
+    /// Surface point of Eq. (22) with the half-lengths of Eq. (8) chosen by the signs of
+    /// `cos θ`, `sin θ`, `sin φ`; `θ ∈ [0, 2π)`, `φ ∈ [-π/2, π/2]`.
+    pub fn surface_point(&self, theta: Real, phi: Real) -> Vec3 {
+        self.oct.surface_point(&self.plus, &self.minus, theta, phi)
+    }
+
+    /// Angles `(θ, φ)` of Eq. (22) of the surface point with outward normal `n`: Eq. (23) with the
+    /// half-lengths selected by the signs of `n` (Eq. 24).
+    pub fn normal_angles(&self, n: &Vec3) -> (Real, Real) {
+        self.oct.normal_angles(&self.plus, &self.minus, n)
+    }
+
+    /// Support function `S(n)`: the surface point with outward normal `n`, maximising `n·x` over the
+    /// shape; Eq. (37) (the closed form of Eqs. 22–24). `n` need not be unit; zero returns the origin.
+    pub fn support(&self, n: &Vec3) -> Vec3 {
+        self.oct.support(&self.plus, &self.minus, n)
+    }
+
+    /// Outward unit normal at a surface point `x`: normalised gradient of the function of Eq. (7).
+    pub fn normal(&self, x: &Vec3) -> Vec3 {
+        self.oct.normal(&self.plus, &self.minus, x)
+    }
+
+    /// Principal curvatures at a surface point `x` from the gradient and Hessian of Eq. (7) in the
+    /// octant of `x`. On a coordinate plane the half-length of Eq. (8) for `x_i = 0` is the `+`
+    /// one; where `eps = 1` the curvature across such a plane jumps between the two pieces and this
+    /// is the `+` side's value. Crests and poles as for [`crate::shape::Superellipsoid::curvatures`].
+    pub fn curvatures(&self, x: &Vec3) -> PrincipalCurvatures {
+        self.oct.curvatures(&self.plus, &self.minus, x)
+    }
+
+    /// Exact axis-aligned box of the shape with its geometric frame at `pos`, orientation `ori`
+    /// (`world = pos + ori * x`), from the support function (Eq. 37) along `±` world axes.
+    pub fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+        aabb_from_support(|d| self.support(d), pos, ori)
+    }
+
+    /// Volume, mass centre (not the geometric centre), full inertia tensor about the mass centre in
+    /// the shape frame and the principal frame, density 1; closed form from the unit-octant Beta
+    /// integrals scaled per octant (see [`crate::shape::mass`]).
+    pub fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+    /// Volume `(rx+ + rx-)(ry+ + ry-)(rz+ + rz-) · I(0,0,0)` (octant scaling of Eq. 6's volume).
+    pub fn volume(&self) -> Real {
+        self.mass.volume
+    }
+    /// Mass centre in the shape frame.
+    pub fn mass_centre(&self) -> Vec3 {
+        self.mass.centre
+    }
+    /// Radius of the sphere of equal volume.
+    pub fn equivalent_radius(&self) -> Real {
+        (3.0 * self.mass.volume / (4.0 * PI)).cbrt()
+    }
+    /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
+    /// bounding box `[-rx-, rx+] × [-ry-, ry+] × [-rz-, rz+]`.
+    pub fn bounding_radius(&self, centre: &Vec3) -> Real {
+        let d = |i: usize| (self.plus[i] - centre[i]).abs().max((self.minus[i] + centre[i]).abs());
+        (d(0).powi(2) + d(1).powi(2) + d(2).powi(2)).sqrt()
+    }
+}
