@@ -8,29 +8,28 @@ use serde::{Deserialize, Serialize};
 /// inertia to the world frame; `inertia` holds the principal moments.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
+#[repr(C)] // the fields the integrator and the contacts touch every step come first, together
 pub struct State<D: Dim> {
     /// Position of the mass centre.
     pub pos: D::V,
-    /// Orientation (principal frame → world frame).
-    pub ori: D::R,
     /// Linear velocity (at the mid-step, leapfrog).
     pub vel: D::V,
     /// Angular velocity, world frame.
     pub ang_vel: D::A,
-    /// Angular momentum, world frame (kept for aspherical bodies).
-    pub ang_mom: D::A,
     /// Mass.
     pub mass: Real,
+    /// Orientation (principal frame → world frame).
+    pub ori: D::R,
     /// Principal moments of inertia.
     pub inertia: D::A,
     /// Blocked degrees of freedom, one bit per letter of [`Dim::DOF_LETTERS`].
     pub blocked: u8,
+    /// Whether the local damping of the integrator applies to this body.
+    pub is_damped: bool,
     /// Reference position (for `displ()`).
     pub ref_pos: D::V,
     /// Reference orientation (for `rot()`).
     pub ref_ori: D::R,
-    /// Whether the local damping of the integrator applies to this body.
-    pub is_damped: bool,
 }
 
 impl<D: Dim> Default for State<D> {
@@ -40,7 +39,6 @@ impl<D: Dim> Default for State<D> {
             ori: D::identity(),
             vel: D::V::zero(),
             ang_vel: D::A::zero(),
-            ang_mom: D::A::zero(),
             mass: 0.0,
             inertia: D::A::zero(),
             blocked: 0,
@@ -98,13 +96,8 @@ impl<D: Dim> State<D> {
 /// A body: a shape, a material (index into the scene's materials) and a state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
+#[repr(C)] // state (hot) first
 pub struct Body<D: Dim> {
-    /// Index in the scene's body container (set when appended).
-    pub id: usize,
-    /// Shape.
-    pub shape: D::Shape,
-    /// Index of the material in the scene's material container.
-    pub material: usize,
     /// Dynamic state.
     pub state: State<D>,
     /// Integrated by the Newton integrator (false: moves with its prescribed velocity).
@@ -113,10 +106,16 @@ pub struct Body<D: Dim> {
     pub bounded: bool,
     /// Whether its rotation needs the aspherical (Euler equations) integration.
     pub aspherical: bool,
-    /// Group mask: two bodies interact only if their masks share a bit.
-    pub mask: i32,
     /// Erased from the scene (`O.bodies.erase(id)`): its id stays reserved, it takes no part.
     pub erased: bool,
+    /// Group mask: two bodies interact only if their masks share a bit.
+    pub mask: i32,
+    /// Index of the material in the scene's material container.
+    pub material: usize,
+    /// Shape.
+    pub shape: D::Shape,
+    /// Index in the scene's body container (set when appended).
+    pub id: usize,
 }
 
 impl<D: Dim> Body<D> {

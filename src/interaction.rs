@@ -56,6 +56,18 @@ pub struct RollingParams {
     pub twist_cap: Real,
 }
 
+/// Rolling resistance of a contact: parameters and the current moments on body 2.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct RollingState<D: Dim> {
+    /// Parameters.
+    pub params: RollingParams,
+    /// Rolling moment on body 2.
+    pub moment_bending: D::A,
+    /// Twisting moment on body 2.
+    pub moment_twist: D::A,
+}
+
 /// Contact physics: parameters fixed when the contact forms, and the forces of the law.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
@@ -70,8 +82,9 @@ pub struct ContactPhys<D: Dim> {
     pub betan: Real,
     /// Tangential viscous damping ratio βs (Eq. 2b).
     pub betas: Real,
-    /// Rolling resistance parameters (RolFrictPhys), if any.
-    pub rolling: Option<RollingParams>,
+    /// Rolling resistance parameters and moments (RolFrictPhys), if any (boxed: most contacts
+    /// have none, and the per-step sweep stays lean).
+    pub rolling: Option<Box<RollingState<D>>>,
     /// Radii of the two bodies as the contact saw them when it formed (a wall takes the other
     /// body's radius).
     pub radii: [Real; 2],
@@ -81,10 +94,6 @@ pub struct ContactPhys<D: Dim> {
     pub normal_viscous: Real,
     /// Tangential viscous force on body 2.
     pub shear_viscous: D::V,
-    /// Rolling moment on body 2.
-    pub moment_bending: D::A,
-    /// Twisting moment on body 2.
-    pub moment_twist: D::A,
     /// Whether the contact slid in the last step.
     pub sliding: bool,
 }
@@ -106,19 +115,20 @@ impl<D: Dim> ContactPhys<D> {
             tan_phi,
             betan,
             betas,
-            rolling,
+            rolling: rolling.map(|params| {
+                Box::new(RollingState { params, moment_bending: D::A::zero(), moment_twist: D::A::zero() })
+            }),
             radii,
             shear_force: D::V::zero(),
             normal_viscous: 0.0,
             shear_viscous: D::V::zero(),
-            moment_bending: D::A::zero(),
-            moment_twist: D::A::zero(),
             sliding: false,
         }
     }
 }
 
-/// A touching contact: geometry, physics and the forces of the last step.
+/// A touching contact: geometry and physics (the forces it applied in the last step are in
+/// the scene's `forces.records`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Contact<D: Dim> {
@@ -128,12 +138,6 @@ pub struct Contact<D: Dim> {
     pub phys: ContactPhys<D>,
     /// Iteration at which the contact formed.
     pub iter_made_real: i64,
-    /// Total force on body 2 (body 1 gets the opposite).
-    pub force: D::V,
-    /// Torque on body 1.
-    pub torque1: D::A,
-    /// Torque on body 2.
-    pub torque2: D::A,
 }
 
 /// A pair of bodies whose enlarged boxes overlap; real when it holds a contact. Kept small

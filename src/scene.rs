@@ -368,8 +368,8 @@ impl<D: Dim> Scene<D> {
         }
         let mut sum_c = 0.0;
         let mut nc = 0usize;
-        for c in self.interactions.list.iter().filter_map(|i| i.contact.as_ref()) {
-            sum_c += c.force.norm();
+        for r in &self.forces.records {
+            sum_c += r.force.norm();
             nc += 1;
         }
         if nb == 0 || nc == 0 || sum_c == 0.0 {

@@ -86,9 +86,14 @@ fn fingerprint(s: &Scene<D3>) -> Vec<u64> {
     for i in &s.interactions.list {
         v.push(((i.id1 as u64) << 32) | i.id2 as u64);
         if let Some(c) = &i.contact {
-            for x in c.force.iter().chain(c.torque1.iter()).chain(c.torque2.iter()) {
+            for x in c.phys.shear_force.iter().chain(c.geom.normal.iter()) {
                 v.push(x.to_bits());
             }
+        }
+    }
+    for r in &s.forces.records {
+        for x in r.force.iter().chain(r.torque1.iter()).chain(r.torque2.iter()) {
+            v.push(x.to_bits());
         }
     }
     v

@@ -611,10 +611,10 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
             let i = s.interactions.list.iter().find(|i| i.is_real()).unwrap();
             let (g, p) = (i.geom().unwrap(), i.phys().unwrap());
             let fnorm = p.kn * g.depth;
-            cap_ratio = p.moment_bending.norm() / (0.25 * xi * beta * fnorm * r);
+            let rs = p.rolling.as_ref().unwrap();
+            cap_ratio = rs.moment_bending.norm() / (0.25 * xi * beta * fnorm * r);
             // The rolling stiffness of a wall contact: kr = 0.25 β² kn r².
-            let rp = p.rolling.as_ref().unwrap();
-            assert!(rel(rp.kr, 0.25 * beta * beta * kn * r * r) < 1e-12);
+            assert!(rel(rs.params.kr, 0.25 * beta * beta * kn * r * r) < 1e-12);
         }
     }
     RollRun { samples, x_final: s.bodies[id].state.pos.x, cap_ratio, m }

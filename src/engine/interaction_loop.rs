@@ -184,7 +184,9 @@ impl InteractionLoop {
             }
             update_interaction(this, i, bodies, materials, dt, iter, rolling)
         };
-        // The forces of the real contacts, in interaction order (rayon's collect keeps it).
+        // The forces of the real contacts, in interaction order (rayon's collect keeps it), then
+        // the force assembly over them: every body receives its contributions in interaction
+        // order whatever the number of threads (bit-identical results).
         let records = &mut scene.forces.records;
         records.clear();
         let list = &mut scene.interactions.list;
@@ -192,11 +194,11 @@ impl InteractionLoop {
             records.extend(list.iter_mut().filter_map(step));
         } else {
             use rayon::prelude::*;
-            records.par_extend(list.par_iter_mut().with_min_len(256).filter_map(step));
+            for part in list.par_iter_mut().with_min_len(1024).filter_map(step).collect_vec_list() {
+                records.extend_from_slice(&part);
+            }
         }
         self.spheres = spheres;
-        // Force assembly, serial over the compact records: every body receives its contributions
-        // in interaction order whatever the number of threads (bit-identical results).
         let fb = &mut scene.forces.fb;
         for r in records.iter() {
             let (a, b) = (r.id1 as usize, r.id2 as usize);
@@ -247,14 +249,7 @@ fn update_interaction<D: Dim>(
         None => {
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
-            i.contact.insert(Box::new(Contact {
-                phys: pf.make::<D>(m1, m2, t.radii),
-                geom,
-                iter_made_real: iter,
-                force: D::V::zero(),
-                torque1: D::A::zero(),
-                torque2: D::A::zero(),
-            }))
+            i.contact.insert(Box::new(Contact { phys: pf.make::<D>(m1, m2, t.radii), geom, iter_made_real: iter }))
         }
     };
     let m_eff = match (b1.dynamic, b2.dynamic) {
@@ -264,8 +259,5 @@ fn update_interaction<D: Dim>(
         _ => 0.0,
     };
     let out = linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling);
-    contact.force = out.force;
-    contact.torque1 = out.torque1;
-    contact.torque2 = out.torque2;
     Some(ContactForce { id1: i.id1, id2: i.id2, force: out.force, torque1: out.torque1, torque2: out.torque2 })
 }

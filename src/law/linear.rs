@@ -67,11 +67,12 @@ pub fn apply<D: Dim>(
 
     // Rolling and twisting resistance, Eq. (5).
     if rolling {
-        if let Some(rp) = &p.rolling {
+        if let Some(rs) = p.rolling.as_deref_mut() {
+            let rp = &rs.params;
             let fn_abs = fn_el;
             let dtw = D::ang_along(&k.rel_rot, &n);
             let droll = k.rel_rot - dtw;
-            let mut mr = D::rotate_ang_frame(&p.moment_bending, &k.prev_normal, &n) - droll * rp.kr;
+            let mut mr = D::rotate_ang_frame(&rs.moment_bending, &k.prev_normal, &n) - droll * rp.kr;
             // Keep only the part normal to n (round-off of the frame rotation).
             mr = mr - D::ang_along(&mr, &n);
             if let Some(cap) = rp.roll_cap {
@@ -81,14 +82,14 @@ pub fn apply<D: Dim>(
                     mr = mr * (lim / m);
                 }
             }
-            let mut mt = D::ang_along(&p.moment_twist, &n) - dtw * rp.ktw;
+            let mut mt = D::ang_along(&rs.moment_twist, &n) - dtw * rp.ktw;
             let lim_t = rp.twist_cap * fn_abs;
             let m = mt.norm();
             if m > lim_t {
                 mt = mt * (lim_t / m);
             }
-            p.moment_bending = mr;
-            p.moment_twist = mt;
+            rs.moment_bending = mr;
+            rs.moment_twist = mt;
             let mtot = mr + mt;
             torque2 += mtot;
             torque1 -= mtot;

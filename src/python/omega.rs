@@ -927,10 +927,16 @@ fn phys_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: 
         "refR1" => f(p.radii[0])?,
         "refR2" => f(p.radii[1])?,
         "shearViscous" => D::v_to_py(py, &p.shear_viscous)?,
-        "moment_bending" => D::a_to_py(py, &p.moment_bending)?,
-        "moment_twist" => D::a_to_py(py, &p.moment_twist)?,
-        "kr" => f(p.rolling.as_ref().map(|r| r.kr).unwrap_or(0.0))?,
-        "ktw" => f(p.rolling.as_ref().map(|r| r.ktw).unwrap_or(0.0))?,
+        "moment_bending" => D::a_to_py(
+            py,
+            &p.rolling.as_ref().map(|r| r.moment_bending).unwrap_or(<D::A as crate::math::Linear>::zero()),
+        )?,
+        "moment_twist" => D::a_to_py(
+            py,
+            &p.rolling.as_ref().map(|r| r.moment_twist).unwrap_or(<D::A as crate::math::Linear>::zero()),
+        )?,
+        "kr" => f(p.rolling.as_ref().map(|r| r.params.kr).unwrap_or(0.0))?,
+        "ktw" => f(p.rolling.as_ref().map(|r| r.params.ktw).unwrap_or(0.0))?,
         _ => return Ok(None),
     }))
 }
