@@ -262,7 +262,13 @@ impl Dim for D3 {
             let c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
             let s = 0.5 * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
             let dq = nalgebra::Quaternion::new(c, s * rv.x, s * rv.y, s * rv.z);
-            return Quat::new_normalize(dq * q.into_inner());
+            // dq is unit to O(θ⁶): renormalise only when round-off has accumulated.
+            let p = dq * q.into_inner();
+            return if (p.norm_squared() - 1.0).abs() > 1e-12 {
+                Quat::new_normalize(p)
+            } else {
+                Quat::new_unchecked(p)
+            };
         }
         Quat::from_scaled_axis(rv) * q
     }
@@ -273,23 +279,15 @@ impl Dim for D3 {
         q.coords.iter().all(|x| x.is_finite())
     }
     fn rotate_tangential(t: &Vec3, n_old: &Vec3, n: &Vec3, twist_angle: Real) -> Vec3 {
-        // Rotation taking n_old onto n, then the (small) twist about n; the result is put back
-        // in the tangent plane with its magnitude kept.
-        let mag2 = t.norm_squared();
-        if mag2 == 0.0 {
-            return *t;
-        }
+        // Rotation taking n_old onto n (exact, Rodrigues), then the twist about n by its
+        // Taylor series to O(θ⁴) (θ = mean spin·dt is tiny), then the projection onto the tangent
+        // plane against round-off. Every step is norm-preserving to round-off, without a sqrt.
         let mut r = rotate_between(t, n_old, n);
         if twist_angle != 0.0 {
-            r += n.cross(&r) * twist_angle;
+            let th2 = twist_angle * twist_angle;
+            r = r * (1.0 - 0.5 * th2) + n.cross(&r) * (twist_angle * (1.0 - th2 / 6.0));
         }
-        let rt = r - n * n.dot(&r);
-        let m2 = rt.norm_squared();
-        if m2 > 0.0 {
-            rt * (mag2 / m2).sqrt()
-        } else {
-            rt
-        }
+        r - n * n.dot(&r)
     }
     fn spin_about(n: &Vec3, w: &Vec3) -> Real {
         n.dot(w)
