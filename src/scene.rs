@@ -21,10 +21,10 @@ pub struct Forces<D: Dim> {
     /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
     pub perm: Vec<(D::V, D::A)>,
     any_perm: bool,
-    /// Forces of the real contacts of the last step, in interaction order (scratch buffer of
-    /// the interaction loop's force assembly).
+    /// Forces of the real contacts of the last step, in interaction order, as consecutive
+    /// parts (one per parallel task; the interaction loop's force assembly reads them in order).
     #[serde(skip)]
-    pub records: Vec<ContactForce<D>>,
+    pub records: Vec<Vec<ContactForce<D>>>,
 }
 
 /// Force and torques a contact applies to its two bodies.
@@ -326,7 +326,7 @@ impl<D: Dim> Scene<D> {
                         self.forces.resize(self.bodies.len());
                         self.forces.reset();
                     }
-                    Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version)?,
+                    Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version, self.dt)?,
                     Engine::InteractionLoop(l) => l.run(self)?,
                     Engine::Newton(n) => n.run(self)?,
                     Engine::External { schedule, .. } => {
@@ -368,7 +368,7 @@ impl<D: Dim> Scene<D> {
         }
         let mut sum_c = 0.0;
         let mut nc = 0usize;
-        for r in &self.forces.records {
+        for r in self.forces.records.iter().flatten() {
             sum_c += r.force.norm();
             nc += 1;
         }

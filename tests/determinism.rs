@@ -91,7 +91,7 @@ fn fingerprint(s: &Scene<D3>) -> Vec<u64> {
             }
         }
     }
-    for r in &s.forces.records {
+    for r in s.forces.records.iter().flatten() {
         for x in r.force.iter().chain(r.torque1.iter()).chain(r.torque2.iter()) {
             v.push(x.to_bits());
         }

@@ -28,8 +28,15 @@ struct SapBound {
 pub struct InsertionSortCollider {
     /// Bounding functors: the shape kinds it bounds.
     pub bound_functors: Vec<BoundFunctor>,
-    /// Verlet distance: absolute if ≥ 0, else a fraction of the smallest body radius.
+    /// Verlet distance: absolute if ≥ 0, else a fraction of the smallest body radius. It is the
+    /// largest enlargement of a box.
     pub verlet_dist: Real,
+    /// Target number of steps between refreshes (`targetInterv`): a body's box is enlarged by
+    /// its speed × dt × targetInterv, clamped to [minSweepDistFactor, 1] × Verlet distance, so
+    /// slow bodies get tight boxes (fewer potential pairs). ≤ 0: always the full Verlet distance.
+    pub target_interv: i64,
+    /// Smallest enlargement, as a fraction of the Verlet distance (`minSweepDistFactor`).
+    pub min_sweep_dist_factor: Real,
     /// Number of refreshes of the boxes and sorted lists (read-only).
     pub num_updates: u64,
     /// Number of full re-initialisations (read-only).
@@ -47,6 +54,7 @@ struct SapState {
     lo: Vec<Real>,
     hi: Vec<Real>,
     in_sap: Vec<bool>,
+    is_inf: Vec<bool>,
     finite: Vec<u32>,
     infinite: Vec<u32>,
     axes: Vec<Vec<SapBound>>,
@@ -57,6 +65,8 @@ impl Default for InsertionSortCollider {
         InsertionSortCollider {
             bound_functors: vec![],
             verlet_dist: -0.5,
+            target_interv: 50,
+            min_sweep_dist_factor: 0.1,
             num_updates: 0,
             num_reinit: 0,
             st: SapState::default(),
@@ -92,10 +102,11 @@ impl InsertionSortCollider {
         bodies: &[Body<D>],
         inter: &mut Interactions<D>,
         bodies_version: u64,
+        dt: Real,
     ) -> Result<(), SimError> {
         let n = D::N;
         if !self.st.ready || self.st.bodies_version != bodies_version || self.st.nbodies != bodies.len() {
-            return self.reinit(bodies, inter, bodies_version);
+            return self.reinit(bodies, inter, bodies_version, dt);
         }
         // Has any finite body left its enlarged box?
         let st = &self.st;
@@ -115,7 +126,7 @@ impl InsertionSortCollider {
             return Ok(());
         }
         self.num_updates += 1;
-        self.update_boxes(bodies);
+        self.update_boxes(bodies, dt);
         // Insertion sort of every axis, with pair updates on min/max swaps.
         let SapState { lo, hi, axes, .. } = &mut self.st;
         for (k, axis) in axes.iter_mut().enumerate() {
@@ -153,18 +164,20 @@ impl InsertionSortCollider {
         Ok(())
     }
 
-    fn update_boxes<D: Dim>(&mut self, bodies: &[Body<D>]) {
+    fn update_boxes<D: Dim>(&mut self, bodies: &[Body<D>], dt: Real) {
         let n = D::N;
         let v = self.st.verlet;
+        let (ti, vmin) = (self.target_interv, self.min_sweep_dist_factor.clamp(0.0, 1.0) * v);
         let st = &mut self.st;
         for (b, body) in bodies.iter().enumerate() {
-            if !(st.in_sap[b] || st.infinite.contains(&(b as u32))) {
+            if !(st.in_sap[b] || st.is_inf[b]) {
                 continue;
             }
+            let sweep = if ti > 0 { (body.state.vel.norm() * dt * ti as Real).clamp(vmin, v) } else { v };
             let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
             for k in 0..n {
-                st.lo[b * n + k] = bb.min.get(k) - v;
-                st.hi[b * n + k] = bb.max.get(k) + v;
+                st.lo[b * n + k] = bb.min.get(k) - sweep;
+                st.hi[b * n + k] = bb.max.get(k) + sweep;
             }
         }
     }
@@ -196,6 +209,7 @@ impl InsertionSortCollider {
         bodies: &[Body<D>],
         inter: &mut Interactions<D>,
         version: u64,
+        dt: Real,
     ) -> Result<(), SimError> {
         let n = D::N;
         self.num_reinit += 1;
@@ -205,6 +219,7 @@ impl InsertionSortCollider {
         st.lo = vec![0.0; nb * n];
         st.hi = vec![0.0; nb * n];
         st.in_sap = vec![false; nb];
+        st.is_inf = vec![false; nb];
         let mut min_r = Real::INFINITY;
         for (b, body) in bodies.iter().enumerate() {
             if !body.bounded {
@@ -223,6 +238,7 @@ impl InsertionSortCollider {
                 st.in_sap[b] = true;
                 st.finite.push(b as u32);
             } else {
+                st.is_inf[b] = true;
                 st.infinite.push(b as u32);
             }
             if let Some(r) = body.shape.radius() {
@@ -237,7 +253,7 @@ impl InsertionSortCollider {
             0.0
         };
         self.st = st;
-        self.update_boxes(bodies);
+        self.update_boxes(bodies, dt);
         let st = &mut self.st;
         st.axes = (0..n)
             .map(|k| {

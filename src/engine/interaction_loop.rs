@@ -188,19 +188,19 @@ impl InteractionLoop {
         // the force assembly over them: every body receives its contributions in interaction
         // order whatever the number of threads (bit-identical results).
         let records = &mut scene.forces.records;
-        records.clear();
         let list = &mut scene.interactions.list;
         if list.len() < PAR_MIN || rayon::current_num_threads() == 1 {
-            records.extend(list.iter_mut().filter_map(step));
+            records.resize_with(1, Vec::new);
+            records[0].clear();
+            records[0].extend(list.iter_mut().filter_map(step));
         } else {
             use rayon::prelude::*;
-            for part in list.par_iter_mut().with_min_len(1024).filter_map(step).collect_vec_list() {
-                records.extend_from_slice(&part);
-            }
+            records.clear();
+            records.extend(list.par_iter_mut().with_min_len(1024).filter_map(step).collect_vec_list());
         }
         self.spheres = spheres;
         let fb = &mut scene.forces.fb;
-        for r in records.iter() {
+        for r in records.iter().flatten() {
             let (a, b) = (r.id1 as usize, r.id2 as usize);
             fb[a].0 -= r.force;
             fb[a].1 += r.torque1;

@@ -259,6 +259,8 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
         ("execTime", _) => o(slot.exec_time.into_pyobject(py)?.into_any()),
         ("verletDist", Engine::Collider(c)) => o(c.verlet_dist.into_pyobject(py)?.into_any()),
         ("numReinit", Engine::Collider(c)) => o(c.num_reinit.into_pyobject(py)?.into_any()),
+        ("targetInterv", Engine::Collider(c)) => o(c.target_interv.into_pyobject(py)?.into_any()),
+        ("minSweepDistFactor", Engine::Collider(c)) => o(c.min_sweep_dist_factor.into_pyobject(py)?.into_any()),
         ("numUpdates", Engine::Collider(c)) => o(c.num_updates.into_pyobject(py)?.into_any()),
         ("damping", Engine::Newton(n)) => o(n.damping.into_pyobject(py)?.into_any()),
         ("gravity", Engine::Newton(n)) => Some(vec_to_py(py, &n.gravity, dim)?),
@@ -293,6 +295,20 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
         ("dead", _) => slot.dead = v.extract()?,
         ("verletDist", Engine::Collider(c)) => {
             c.verlet_dist = num("verletDist")?;
+            c.invalidate();
+        }
+        ("targetInterv", Engine::Collider(c)) => {
+            c.target_interv = v.extract()?;
+            c.invalidate();
+        }
+        ("minSweepDistFactor", Engine::Collider(c)) => {
+            let f = num("minSweepDistFactor")?;
+            if !(0.0..=1.0).contains(&f) {
+                return Err(PyValueError::new_err(format!(
+                    "minSweepDistFactor = {f} is out of range: must be in [0, 1]"
+                )));
+            }
+            c.min_sweep_dist_factor = f;
             c.invalidate();
         }
         ("damping", Engine::Newton(n)) => {
@@ -499,15 +515,7 @@ impl PyCollider {
         }
         finite(verletDist, "verletDist")?;
         let e = Engine::Collider(InsertionSortCollider::new(fs, verletDist));
-        let ignore = [
-            "sortAxis",
-            "sortThenCollide",
-            "targetInterv",
-            "updatingDispFactor",
-            "minSweepDistFactor",
-            "allowBiggerThanPeriod",
-            "doSort",
-        ];
+        let ignore = ["sortAxis", "sortThenCollide", "updatingDispFactor", "allowBiggerThanPeriod", "doSort"];
         Ok(PyClassInitializer::from(detached(e, kwargs, "InsertionSortCollider", objs, &ignore)?)
             .add_subclass(PyCollider))
     }
