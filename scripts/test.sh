@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 python3 -m venv .venv
 .venv/bin/pip install -q --upgrade pip
 .venv/bin/pip install -q ".[test]"
-cargo test --release
+cargo test --profile fasttest
 .venv/bin/python -m pytest tests/python -q
