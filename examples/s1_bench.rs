@@ -18,85 +18,16 @@
 //!
 //! Run: `cargo run --release --example s1_bench -- THREADS=2`
 
-use std::io::{BufRead, BufReader};
 use std::time::Instant;
 
-use sudodem::collider::BoundFunctor;
-use sudodem::law::{GeomFunctor, LawFunctor, PhysFunctor};
 use sudodem::prelude::*;
+
+#[path = "../benches/common/s1.rs"]
+mod s1;
+use s1::{build, read_state, DEFAULT_STATE};
 use sudodem::shape::ShapeSet;
 
 const R: Real = 0.005;
-const L: Real = 0.24;
-const DEFAULT_STATE: &str = "/work/shared/bench/data/s1_settled_state.txt.gz";
-
-/// One sphere of the settled state file.
-struct Row {
-    pos: [Real; 3],
-    radius: Real,
-    vel: [Real; 3],
-    ang_vel: [Real; 3],
-}
-
-fn read_state(path: &str) -> Vec<Row> {
-    let f = std::fs::File::open(path).unwrap_or_else(|e| panic!("cannot open {path}: {e}"));
-    let rd: Box<dyn BufRead> = if path.ends_with(".gz") {
-        Box::new(BufReader::new(flate2::read::GzDecoder::new(f)))
-    } else {
-        Box::new(BufReader::new(f))
-    };
-    let mut rows = Vec::new();
-    for line in rd.lines() {
-        let line = line.expect("read error");
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let a: Vec<Real> = line.split_whitespace().map(|x| x.parse().expect("bad number")).collect();
-        assert_eq!(a.len(), 11, "expected 11 columns: {line}");
-        assert_eq!(a[0] as usize, rows.len(), "ids must be 0,1,2,... in order");
-        rows.push(Row { pos: [a[1], a[2], a[3]], radius: a[4], vel: [a[5], a[6], a[7]], ang_vel: [a[8], a[9], a[10]] });
-    }
-    rows
-}
-
-/// Build S1 from the settled state: walls are bodies 0..5 (as in YADE), spheres 5.. in file order.
-fn build(rows: &[Row]) -> Scene<D3> {
-    let mut s: Scene<D3> = Scene::new();
-    let mat = s
-        .add_material(Material::RolFrict(RolFrictMat {
-            kn: 1e5,
-            ks: 7e4,
-            frict: FrictMat {
-                friction_angle: (0.5 as Real).atan(),
-                density: 2650.0,
-                betan: 0.0,
-                betas: 0.0,
-                ..Default::default()
-            },
-            ..Default::default()
-        }))
-        .unwrap();
-    for (pos, axis, sense) in [(0.0, 2, 1), (0.0, 0, 1), (L, 0, -1), (0.0, 1, 1), (L, 1, -1)] {
-        s.add_body(sudodem::utils::wall3(pos, axis, sense, mat).unwrap()).unwrap();
-    }
-    for r in rows {
-        let mut b = sudodem::utils::sphere(&s, r.pos, r.radius, mat).unwrap();
-        b.state.vel = Vec3::new(r.vel[0], r.vel[1], r.vel[2]);
-        b.state.ang_vel = Vec3::new(r.ang_vel[0], r.ang_vel[1], r.ang_vel[2]);
-        s.add_body(b).unwrap();
-    }
-    s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor::Sphere, BoundFunctor::Wall], -0.5)));
-    s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
-        vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
-        vec![PhysFunctor::RolFrict],
-        vec![LawFunctor::RollingResistance { use_rolling_resistance: false }],
-    )));
-    s.add_engine(Engine::Newton(NewtonIntegrator::new(0.3, [0.0, 0.0, -9.81])));
-    s.dt = 1e-5;
-    s
-}
 
 /// utime + stime of this process (all threads) in seconds, from /proc/self/stat.
 fn cpu_seconds() -> f64 {
