@@ -69,6 +69,24 @@ impl Default for RolFrictMat {
     }
 }
 
+/// Material with explicit normal and tangential stiffnesses, SudoDEM's `SuperquadricsMat` and
+/// `PolySuperellipsoidMat` (`Kn, Ks, frictionAngle, betan, betas, density`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct KnKsMat {
+    /// Friction angle, density and viscous ratios (`young`, `poisson` unused).
+    pub frict: FrictMat,
+    /// Normal stiffness Kn [N/m].
+    pub kn: Real,
+    /// Tangential stiffness Ks [N/m].
+    pub ks: Real,
+}
+
+impl Default for KnKsMat {
+    fn default() -> Self {
+        KnKsMat { frict: FrictMat::default(), kn: 1e8, ks: 1e5 }
+    }
+}
+
 /// A material of the scene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Material {
@@ -76,6 +94,10 @@ pub enum Material {
     Frict(FrictMat),
     /// `RolFrictMat`.
     RolFrict(RolFrictMat),
+    /// `SuperquadricsMat`.
+    Superquadrics(KnKsMat),
+    /// `PolySuperellipsoidMat`.
+    PolySuperellipsoid(KnKsMat),
 }
 
 /// Material kind tag used by the physics dispatch.
@@ -85,6 +107,10 @@ pub enum MaterialKind {
     Frict,
     /// `RolFrictMat`.
     RolFrict,
+    /// `SuperquadricsMat`.
+    Superquadrics,
+    /// `PolySuperellipsoidMat`.
+    PolySuperellipsoid,
 }
 
 impl MaterialKind {
@@ -93,6 +119,8 @@ impl MaterialKind {
         match self {
             MaterialKind::Frict => "FrictMat",
             MaterialKind::RolFrict => "RolFrictMat",
+            MaterialKind::Superquadrics => "SuperquadricsMat",
+            MaterialKind::PolySuperellipsoid => "PolySuperellipsoidMat",
         }
     }
 }
@@ -103,6 +131,8 @@ impl Material {
         match self {
             Material::Frict(_) => MaterialKind::Frict,
             Material::RolFrict(_) => MaterialKind::RolFrict,
+            Material::Superquadrics(_) => MaterialKind::Superquadrics,
+            Material::PolySuperellipsoid(_) => MaterialKind::PolySuperellipsoid,
         }
     }
     /// The FrictMat part every material here has.
@@ -110,6 +140,7 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &r.frict,
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => &k.frict,
         }
     }
     /// Mutable FrictMat part.
@@ -117,6 +148,15 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &mut r.frict,
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => &mut k.frict,
+        }
+    }
+    /// Explicit stiffnesses `(Kn, Ks)` of the materials that have them.
+    pub fn stiffness(&self) -> Option<(Real, Real)> {
+        match self {
+            Material::Frict(_) => None,
+            Material::RolFrict(r) => Some((r.kn, r.ks)),
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => Some((k.kn, k.ks)),
         }
     }
     /// Density [kg/m³].
@@ -137,9 +177,11 @@ impl Material {
                 return Err(SimError::range(n, b, "must be in [0, 1) (damping ratio)"));
             }
         }
+        if let Some((kn, ks)) = self.stiffness() {
+            check_nonneg("Kn", kn)?;
+            check_nonneg("Ks", ks)?;
+        }
         if let Material::RolFrict(r) = self {
-            check_nonneg("Kn", r.kn)?;
-            check_nonneg("Ks", r.ks)?;
             check_nonneg("alphaKr", r.alpha_kr)?;
             check_nonneg("alphaKtw", r.alpha_ktw)?;
             for (n, e) in [("etaRoll", r.eta_roll), ("etaTwist", r.eta_twist)] {

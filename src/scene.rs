@@ -347,6 +347,36 @@ impl<D: Dim> Scene<D> {
         }
     }
 
+    /// Statistics of the iterative narrow phase (PCN/GJK/hybrid) of every interaction loop since
+    /// the last [`Scene::reset_contact_stats`].
+    pub fn contact_stats(&self) -> crate::contact::ContactStats {
+        let mut t = crate::contact::ContactStats::default();
+        for e in &self.engines {
+            if let Engine::InteractionLoop(l) = &e.engine {
+                let s = l.contact_stats();
+                t.calls += s.calls;
+                t.iterations += s.iterations;
+                t.support_calls += s.support_calls;
+                t.gjk += s.gjk;
+                t.not_converged += s.not_converged;
+                t.touching += s.touching;
+                for (a, b) in t.histogram.iter_mut().zip(&s.histogram) {
+                    *a += b;
+                }
+            }
+        }
+        t
+    }
+
+    /// Zero the narrow-phase statistics.
+    pub fn reset_contact_stats(&mut self) {
+        for e in &mut self.engines {
+            if let Engine::InteractionLoop(l) = &mut e.engine {
+                l.reset_contact_stats();
+            }
+        }
+    }
+
     /// Kinetic energy Σ ½mv² + ½ω·Iω of the dynamic bodies.
     pub fn kinetic_energy(&self) -> Real {
         self.bodies

@@ -10,7 +10,14 @@ import math as _math
 from . import _core
 from ._core import (
     Vector3, Vector2, Quaternion, Omega, Body, State, Sphere, Wall, Disk, Interaction, ScGeom, FrictPhys,
-    Material, FrictMat, RolFrictMat,
+    Material, FrictMat, RolFrictMat, SuperquadricsMat, PolySuperellipsoidMat,
+    Superquadrics, PolySuperellipsoid, ContactGeometry,
+    Bo1_Superquadrics_Aabb, Bo1_PolySuperellipsoid_Aabb,
+    Ig2_Superquadrics_Superquadrics_SuperquadricsGeom, Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom,
+    Ig2_Wall_Superquadrics_SuperquadricsGeom, Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom,
+    Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys,
+    Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys,
+    SuperquadricsLaw, PolySuperellipsoidLaw,
     Functor, BoundFunctor, IGeomFunctor, IPhysFunctor, LawFunctor,
     Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Disk_Aabb,
     Ig2_Sphere_Sphere_ScGeom, Ig2_Sphere_Sphere_ScGeom6D, Ig2_Wall_Sphere_ScGeom, Ig2_Disk_Disk_ScGeom, Ig2_Wall_Disk_ScGeom,
@@ -27,6 +34,29 @@ O = Omega(3)
 
 from . import utils  # noqa: E402
 from .utils import sphere, wall, unbalancedForce, kineticEnergy, defaultMaterial, PWaveTimeStep  # noqa: E402
+from . import _superquadrics_utils  # noqa: E402
+from ._superquadrics_utils import (  # noqa: E402
+    NewSuperquadrics, NewSuperquadrics2, NewSuperquadrics_rot, NewSuperquadrics_rot2,
+    NewPolySuperellipsoid, NewPolySuperellipsoid_rot,
+)
+
+
+def contact(a, b, algorithm="hybrid", warm=None, stats=False):
+    """Contact geometry of two 3D bodies, in a scene or not (scene-free pair query): a
+    :class:`ContactGeometry` (``PenetrationDepth``, ``normal`` from ``a`` to ``b``, ``contactPoint``,
+    ``point1``, ``point2``, ``contactAngle``, ``iterations``, ``supportCalls``, ``usedGJK``,
+    ``converged``) or None when they do not touch. ``algorithm``: ``'PCN'``, ``'GJK'`` or
+    ``'hybrid'``; ``warm``: an initial normal guess (default: the line of mass centres).
+    ``stats=True`` returns ``(geometry or None, dict of the search's work)``."""
+    g, st = _core._contact(a, b, algorithm, warm)
+    return (g, st) if stats else g
+
+
+def contactStats(reset=False):
+    """Narrow-phase statistics of the 3D scene since the start of the last ``O.run`` (dict:
+    ``calls``, ``touching``, ``meanIterations``, ``p50Iterations``, ``p99Iterations``,
+    ``maxIterations``, ``supportCalls``, ``gjk``, ``gjkFraction``, ``notConverged``, ``histogram``)."""
+    return _core._contact_stats(3, reset)
 
 
 def numThreads():
@@ -47,7 +77,16 @@ _atexit.register(_stop_runs)
 __all__ = [
     "O", "utils", "sphere", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "PWaveTimeStep",
     "Vector3", "Vector2", "Quaternion", "Omega", "Body", "State", "Sphere", "Wall", "Interaction", "ScGeom", "FrictPhys",
-    "Material", "FrictMat", "RolFrictMat",
+    "Material", "FrictMat", "RolFrictMat", "SuperquadricsMat", "PolySuperellipsoidMat",
+    "Superquadrics", "PolySuperellipsoid", "ContactGeometry",
+    "Bo1_Superquadrics_Aabb", "Bo1_PolySuperellipsoid_Aabb",
+    "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom", "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom",
+    "Ig2_Wall_Superquadrics_SuperquadricsGeom", "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom",
+    "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
+    "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
+    "SuperquadricsLaw", "PolySuperellipsoidLaw",
+    "NewSuperquadrics", "NewSuperquadrics2", "NewSuperquadrics_rot", "NewSuperquadrics_rot2",
+    "NewPolySuperellipsoid", "NewPolySuperellipsoid_rot", "contact", "contactStats",
     "Functor", "BoundFunctor", "IGeomFunctor", "IPhysFunctor", "LawFunctor",
     "Bo1_Sphere_Aabb", "Bo1_Wall_Aabb",
     "Ig2_Sphere_Sphere_ScGeom", "Ig2_Sphere_Sphere_ScGeom6D", "Ig2_Wall_Sphere_ScGeom",

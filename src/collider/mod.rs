@@ -33,6 +33,10 @@ pub enum BoundFunctor {
     Disk,
     /// `Bo1_Wall_Aabb`.
     Wall,
+    /// `Bo1_Superquadrics_Aabb`.
+    Superquadrics,
+    /// `Bo1_PolySuperellipsoid_Aabb`.
+    PolySuperellipsoid,
 }
 
 impl BoundFunctor {
@@ -42,6 +46,8 @@ impl BoundFunctor {
             BoundFunctor::Sphere => ShapeKind::Sphere,
             BoundFunctor::Disk => ShapeKind::Disk,
             BoundFunctor::Wall => ShapeKind::Wall,
+            BoundFunctor::Superquadrics => ShapeKind::Superellipsoid,
+            BoundFunctor::PolySuperellipsoid => ShapeKind::PolySuperellipsoid,
         }
     }
     /// SudoDEM's class name.
@@ -50,6 +56,8 @@ impl BoundFunctor {
             BoundFunctor::Sphere => "Bo1_Sphere_Aabb",
             BoundFunctor::Disk => "Bo1_Disk_Aabb",
             BoundFunctor::Wall => "Bo1_Wall_Aabb",
+            BoundFunctor::Superquadrics => "Bo1_Superquadrics_Aabb",
+            BoundFunctor::PolySuperellipsoid => "Bo1_PolySuperellipsoid_Aabb",
         }
     }
     /// The functor bounding a kind of shape.
@@ -58,6 +66,8 @@ impl BoundFunctor {
             ShapeKind::Sphere => BoundFunctor::Sphere,
             ShapeKind::Disk => BoundFunctor::Disk,
             ShapeKind::Wall => BoundFunctor::Wall,
+            ShapeKind::Superellipsoid => BoundFunctor::Superquadrics,
+            ShapeKind::PolySuperellipsoid => BoundFunctor::PolySuperellipsoid,
         }
     }
 }

@@ -1,15 +1,31 @@
 //! Narrow phase: exact contact geometry of a pair of shapes, dispatched by `match` on the
-//! shape pair. One file per pair kind; all computed with the normal from body 1 to body 2.
+//! shape pair. One file per pair kind or algorithm; all computed with the normal from body 1 to
+//! body 2.
+//!
+//! - spheres, disks, walls: analytic ([`sphere_sphere`], [`wall_sphere`]);
+//! - superellipsoids, poly-superellipsoids and spheres among each other: PCN (Algorithm 1,
+//!   [`pcn`]), GJK on eroded shapes (Algorithm 2, [`gjk`]) or the hybrid (Algorithm 3,
+//!   [`hybrid`]), on the support maps of [`support`];
+//! - those shapes with walls: exact through the support point ([`smooth::wall_smooth`]).
 
+pub mod gjk;
+pub mod hybrid;
+pub mod pcn;
+pub mod smooth;
 mod sphere_sphere;
+mod stats;
+pub mod support;
 mod wall_sphere;
 
+pub use hybrid::Algorithm;
 pub use sphere_sphere::sphere_sphere;
+pub use stats::{ContactStats, StatsSink};
 pub use wall_sphere::wall_sphere;
 
 use crate::body::State;
-use crate::math::{Dim, Real, D2, D3};
-use crate::shape::{Shape2, Shape3, ShapeKind};
+use crate::math::{Dim, Quat, Real, Vec3, D2, D3};
+use crate::shape::{Shape2, Shape3, ShapeKind, ShapeSet};
+use support::Placed;
 
 /// Result of a narrow-phase query on a touching pair.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,11 +44,35 @@ pub struct Touch<D: Dim> {
     pub radii: [Real; 2],
 }
 
+/// Work done by one iterative narrow-phase query (PCN/GJK/hybrid).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct QueryStats {
+    /// Iterations (LM iterations plus GJK iterations).
+    pub iterations: u32,
+    /// Evaluations of a support function.
+    pub support_calls: u32,
+    /// Whether GJK ran (the GJK algorithm, or the hybrid's fallback).
+    pub used_gjk: bool,
+    /// Whether the search converged (false: the best estimate was used).
+    pub converged: bool,
+}
+
+/// What a query knows besides the two shapes.
+#[derive(Clone, Copy, Debug)]
+pub struct PairQuery<'a, D: Dim> {
+    /// Normal of the previous step (warm start), if the pair was touching.
+    pub warm: Option<&'a D::V>,
+    /// Algorithm for the iterative pairs.
+    pub algo: Algorithm,
+}
+
 /// Contact detection between two shapes of a dimension.
 pub trait NarrowPhase<D: Dim> {
-    /// Geometry of the pair (`a` is body 1), or `None` when not touching. Pairs no functor
-    /// can handle also give `None` (the interaction loop reports them as errors first).
-    fn collide(a: &Self, sa: &State<D>, b: &Self, sb: &State<D>) -> Option<Touch<D>>;
+    /// Geometry of the pair (`a` is body 1), or `None` when not touching; plus the work done
+    /// when the pair is solved iteratively. Pairs no functor can handle also give `None` (the
+    /// interaction loop reports them as errors first).
+    fn collide(a: &Self, sa: &State<D>, b: &Self, sb: &State<D>, q: &PairQuery<D>)
+        -> (Option<Touch<D>>, Option<QueryStats>);
 }
 
 /// Rank deciding which body of a pair is body 1 (lower rank first): unbounded shapes such
@@ -40,28 +80,87 @@ pub trait NarrowPhase<D: Dim> {
 pub fn first_rank(k: ShapeKind) -> u8 {
     match k {
         ShapeKind::Wall => 0,
-        ShapeKind::Sphere | ShapeKind::Disk => 1,
+        _ => 1,
     }
 }
 
 impl NarrowPhase<D3> for Shape3 {
     #[inline]
-    fn collide(a: &Self, sa: &State<D3>, b: &Self, sb: &State<D3>) -> Option<Touch<D3>> {
+    fn collide(
+        a: &Self,
+        sa: &State<D3>,
+        b: &Self,
+        sb: &State<D3>,
+        q: &PairQuery<D3>,
+    ) -> (Option<Touch<D3>>, Option<QueryStats>) {
         match (a, b) {
-            (Shape3::Sphere(s1), Shape3::Sphere(s2)) => sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos),
-            (Shape3::Wall(w), Shape3::Sphere(s)) => wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos),
-            _ => None,
+            (Shape3::Sphere(s1), Shape3::Sphere(s2)) => {
+                (sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos), None)
+            }
+            (Shape3::Wall(w), Shape3::Sphere(s)) => (wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos), None),
+            (Shape3::Wall(w), _) => match Placed::new(b, &sb.pos, &sb.ori) {
+                Some(pb) => (smooth::wall_smooth(w, &sa.pos, &pb), None),
+                None => (None, None),
+            },
+            _ => match (Placed::new(a, &sa.pos, &sa.ori), Placed::new(b, &sb.pos, &sb.ori)) {
+                (Some(pa), Some(pb)) => {
+                    let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.algo);
+                    (t, Some(s))
+                }
+                _ => (None, None),
+            },
         }
     }
 }
 
 impl NarrowPhase<D2> for Shape2 {
     #[inline]
-    fn collide(a: &Self, sa: &State<D2>, b: &Self, sb: &State<D2>) -> Option<Touch<D2>> {
-        match (a, b) {
+    fn collide(
+        a: &Self,
+        sa: &State<D2>,
+        b: &Self,
+        sb: &State<D2>,
+        _q: &PairQuery<D2>,
+    ) -> (Option<Touch<D2>>, Option<QueryStats>) {
+        let t = match (a, b) {
             (Shape2::Disk(s1), Shape2::Disk(s2)) => sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos),
             (Shape2::Wall(w), Shape2::Disk(s)) => wall_sphere::<D2>(w, &sa.pos, s.radius, &sb.pos),
             _ => None,
-        }
+        };
+        (t, None)
     }
+}
+
+/// Scene-free pair query of two 3D shapes with body states `(pos, ori)` (mass centre and
+/// principal axes, as in [`State`]): the contact geometry with the normal from `a` to `b`, or
+/// `None` when they do not touch, and the work of the iterative search (zero for analytic pairs).
+/// `warm` is an optional initial normal guess (from `a` to `b`).
+#[allow(clippy::too_many_arguments)]
+pub fn query(
+    a: &Shape3,
+    pos_a: &Vec3,
+    ori_a: &Quat,
+    b: &Shape3,
+    pos_b: &Vec3,
+    ori_b: &Quat,
+    algo: Algorithm,
+    warm: Option<&Vec3>,
+) -> (Option<Touch<D3>>, QueryStats) {
+    let sa = State::<D3> { pos: *pos_a, ori: *ori_a, ..Default::default() };
+    let sb = State::<D3> { pos: *pos_b, ori: *ori_b, ..Default::default() };
+    if first_rank(b.kind()) < first_rank(a.kind()) {
+        // The functors take walls first: swap, then express the result from a to b again.
+        let w = warm.map(|n| -n);
+        let (t, s) = Shape3::collide(b, &sb, a, &sa, &PairQuery { warm: w.as_ref(), algo });
+        let t = t.map(|t| Touch {
+            normal: -t.normal,
+            point1: t.point2,
+            point2: t.point1,
+            radii: [t.radii[1], t.radii[0]],
+            ..t
+        });
+        return (t, s.unwrap_or_default());
+    }
+    let (t, s) = Shape3::collide(a, &sa, b, &sb, &PairQuery { warm, algo });
+    (t, s.unwrap_or_default())
 }

@@ -2,7 +2,7 @@
 //! interactions; then the deterministic force assembly, in parallel over bodies.
 
 use crate::body::Body;
-use crate::contact::NarrowPhase;
+use crate::contact::{Algorithm, ContactStats, NarrowPhase, PairQuery, StatsSink};
 use crate::error::SimError;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
 use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
@@ -29,7 +29,22 @@ pub struct InteractionLoop {
     /// the bodies.
     #[serde(skip)]
     spheres: Vec<[Real; 4]>,
+    /// Algorithm per pair of shape kinds (from the functors, at the check).
+    #[serde(skip)]
+    algos: [[Algorithm; ShapeKind::COUNT]; ShapeKind::COUNT],
+    /// Narrow-phase statistics.
+    #[serde(skip)]
+    stats: StatsSink,
 }
+
+/// Every shape kind, in index order.
+const KINDS: [ShapeKind; ShapeKind::COUNT] = [
+    ShapeKind::Sphere,
+    ShapeKind::Disk,
+    ShapeKind::Wall,
+    ShapeKind::Superellipsoid,
+    ShapeKind::PolySuperellipsoid,
+];
 
 const PAR_MIN: usize = 512;
 
@@ -42,21 +57,50 @@ impl InteractionLoop {
             law_functors: law,
             checked_version: None,
             spheres: vec![],
+            algos: Default::default(),
+            stats: StatsSink::default(),
         }
     }
 
     fn has_geom(&self, a: ShapeKind, b: ShapeKind) -> bool {
-        self.geom_functors.iter().any(|g| {
-            let (ga, gb) = g.kinds();
-            (ga, gb) == (a, b) || (ga, gb) == (b, a)
-        })
+        self.geom_functors.iter().any(|g| g.handles(a, b))
+    }
+
+    /// The algorithm of the first geometry functor handling each pair of kinds.
+    fn algorithm_table(&self) -> [[Algorithm; ShapeKind::COUNT]; ShapeKind::COUNT] {
+        let mut t = [[Algorithm::Hybrid; ShapeKind::COUNT]; ShapeKind::COUNT];
+        for g in self.geom_functors.iter().rev() {
+            for (i, row) in t.iter_mut().enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    if g.handles(KINDS[i], KINDS[j]) {
+                        *x = g.algorithm();
+                    }
+                }
+            }
+        }
+        t
     }
 
     fn phys_for(&self, a: MaterialKind, b: MaterialKind) -> Option<PhysFunctor> {
         // The most specific functor first.
-        [PhysFunctor::RolFrict, PhysFunctor::Frict]
+        [PhysFunctor::RolFrict, PhysFunctor::PolySuperellipsoid, PhysFunctor::Superquadrics, PhysFunctor::Frict]
             .into_iter()
             .find(|p| self.phys_functors.contains(p) && p.accepts(a, b))
+    }
+
+    /// Forget the functor check (the functors changed).
+    pub fn invalidate(&mut self) {
+        self.checked_version = None;
+    }
+
+    /// Statistics of the iterative narrow phase since the last reset.
+    pub fn contact_stats(&self) -> ContactStats {
+        self.stats.total()
+    }
+
+    /// Zero the narrow-phase statistics.
+    pub fn reset_contact_stats(&mut self) {
+        self.stats.reset();
     }
 
     /// Check that every pair of shapes and materials that can meet has its functors.
@@ -151,8 +195,10 @@ impl InteractionLoop {
     pub fn run<D: Dim>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
         if self.checked_version != Some(scene.bodies_version) {
             self.check(&scene.bodies, &scene.materials)?;
+            self.algos = self.algorithm_table();
             self.checked_version = Some(scene.bodies_version);
         }
+        self.stats.prepare();
         let dt = scene.dt;
         let iter = scene.iter as i64;
         let bodies = &scene.bodies;
@@ -222,7 +268,13 @@ fn update_interaction<D: Dim>(
     rolling: bool,
 ) -> Option<ContactForce<D>> {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-    let Some(t) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state) else {
+    let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
+    let q = PairQuery { warm: i.contact.as_ref().map(|c| &c.geom.normal), algo: lp.algos[k1.index()][k2.index()] };
+    let (t, st) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state, &q);
+    if let Some(st) = st {
+        lp.stats.record(&st, t.is_some());
+    }
+    let Some(t) = t else {
         i.contact = None;
         return None;
     };
@@ -249,7 +301,11 @@ fn update_interaction<D: Dim>(
         None => {
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
-            i.contact.insert(Box::new(Contact { phys: pf.make::<D>(m1, m2, t.radii), geom, iter_made_real: iter }))
+            i.contact.insert(Box::new(Contact {
+                phys: pf.make::<D>(m1, m2, t.radii, k1 == ShapeKind::Wall),
+                geom,
+                iter_made_real: iter,
+            }))
         }
     };
     let m_eff = match (b1.dynamic, b2.dynamic) {

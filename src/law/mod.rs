@@ -4,13 +4,14 @@
 
 pub mod linear;
 
+use crate::contact::Algorithm;
 use crate::interaction::{ContactPhys, RollingParams};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Dim, Real};
 use crate::shape::ShapeKind;
 use serde::{Deserialize, Serialize};
 
-/// Geometry functors: each handles one pair of shape kinds.
+/// Geometry functors: each handles some pairs of shape kinds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum GeomFunctor {
     /// `Ig2_Sphere_Sphere_ScGeom` (also `...ScGeom6D`).
@@ -21,16 +22,46 @@ pub enum GeomFunctor {
     DiskDisk,
     /// `Ig2_Wall_Disk_ScGeom` (2D).
     WallDisk,
+    /// `Ig2_Superquadrics_Superquadrics_SuperquadricsGeom`: a superellipsoid with a
+    /// superellipsoid, a poly-superellipsoid or a sphere.
+    Superquadrics(Algorithm),
+    /// `Ig2_Wall_Superquadrics_SuperquadricsGeom`.
+    WallSuperquadrics,
+    /// `Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom`: a poly-superellipsoid
+    /// with a poly-superellipsoid, a superellipsoid or a sphere.
+    PolySuperellipsoid(Algorithm),
+    /// `Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom`.
+    WallPolySuperellipsoid,
+}
+
+/// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
+fn smooth(k: ShapeKind) -> bool {
+    matches!(k, ShapeKind::Sphere | ShapeKind::Superellipsoid | ShapeKind::PolySuperellipsoid)
 }
 
 impl GeomFunctor {
-    /// Shape kinds (body 1, body 2) the functor handles.
-    pub fn kinds(self) -> (ShapeKind, ShapeKind) {
+    /// Does the functor handle this (unordered) pair of shape kinds?
+    pub fn handles(self, a: ShapeKind, b: ShapeKind) -> bool {
+        use ShapeKind::*;
+        let either = |x: ShapeKind, y: ShapeKind| (a, b) == (x, y) || (a, b) == (y, x);
         match self {
-            GeomFunctor::SphereSphere => (ShapeKind::Sphere, ShapeKind::Sphere),
-            GeomFunctor::WallSphere => (ShapeKind::Wall, ShapeKind::Sphere),
-            GeomFunctor::DiskDisk => (ShapeKind::Disk, ShapeKind::Disk),
-            GeomFunctor::WallDisk => (ShapeKind::Wall, ShapeKind::Disk),
+            GeomFunctor::SphereSphere => either(Sphere, Sphere),
+            GeomFunctor::WallSphere => either(Wall, Sphere),
+            GeomFunctor::DiskDisk => either(Disk, Disk),
+            GeomFunctor::WallDisk => either(Wall, Disk),
+            GeomFunctor::Superquadrics(_) => smooth(a) && smooth(b) && (a == Superellipsoid || b == Superellipsoid),
+            GeomFunctor::WallSuperquadrics => either(Wall, Superellipsoid),
+            GeomFunctor::PolySuperellipsoid(_) => {
+                smooth(a) && smooth(b) && (a == PolySuperellipsoid || b == PolySuperellipsoid)
+            }
+            GeomFunctor::WallPolySuperellipsoid => either(Wall, PolySuperellipsoid),
+        }
+    }
+    /// The algorithm of the iterative functors (hybrid for the others, unused).
+    pub fn algorithm(self) -> Algorithm {
+        match self {
+            GeomFunctor::Superquadrics(a) | GeomFunctor::PolySuperellipsoid(a) => a,
+            _ => Algorithm::Hybrid,
         }
     }
     /// SudoDEM's class name.
@@ -40,18 +71,25 @@ impl GeomFunctor {
             GeomFunctor::WallSphere => "Ig2_Wall_Sphere_ScGeom",
             GeomFunctor::DiskDisk => "Ig2_Disk_Disk_ScGeom",
             GeomFunctor::WallDisk => "Ig2_Wall_Disk_ScGeom",
+            GeomFunctor::Superquadrics(_) => "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom",
+            GeomFunctor::WallSuperquadrics => "Ig2_Wall_Superquadrics_SuperquadricsGeom",
+            GeomFunctor::PolySuperellipsoid(_) => "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom",
+            GeomFunctor::WallPolySuperellipsoid => "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom",
         }
     }
     /// The functor a pair of kinds needs (for error messages).
     pub fn for_kinds(a: ShapeKind, b: ShapeKind) -> Option<GeomFunctor> {
-        use ShapeKind::*;
-        match (a, b) {
-            (Sphere, Sphere) => Some(GeomFunctor::SphereSphere),
-            (Wall, Sphere) | (Sphere, Wall) => Some(GeomFunctor::WallSphere),
-            (Disk, Disk) => Some(GeomFunctor::DiskDisk),
-            (Wall, Disk) | (Disk, Wall) => Some(GeomFunctor::WallDisk),
-            _ => None,
-        }
+        let all = [
+            GeomFunctor::SphereSphere,
+            GeomFunctor::WallSphere,
+            GeomFunctor::DiskDisk,
+            GeomFunctor::WallDisk,
+            GeomFunctor::PolySuperellipsoid(Algorithm::Hybrid),
+            GeomFunctor::Superquadrics(Algorithm::Hybrid),
+            GeomFunctor::WallSuperquadrics,
+            GeomFunctor::WallPolySuperellipsoid,
+        ];
+        all.into_iter().find(|g| g.handles(a, b))
     }
 }
 
@@ -62,6 +100,12 @@ pub enum PhysFunctor {
     Frict,
     /// `Ip2_RolFrictMat_RolFrictMat_RolFrictPhys`: kn, ks harmonic means of Kn, Ks; Eq. (5) parameters.
     RolFrict,
+    /// `Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys`: as [`PhysFunctor::PolySuperellipsoid`].
+    Superquadrics,
+    /// `Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys`: kn, ks harmonic
+    /// means of the materials' Kn, Ks (any materials with explicit stiffnesses); against a wall,
+    /// the wall's Kn, Ks and friction angle unmixed (as SudoDEM does for its walls).
+    PolySuperellipsoid,
 }
 
 /// Harmonic mean 2ab/(a+b) (0 when both are 0): the stiffness of two springs in series, doubled.
@@ -80,6 +124,10 @@ impl PhysFunctor {
         match self {
             PhysFunctor::Frict => "Ip2_FrictMat_FrictMat_FrictPhys",
             PhysFunctor::RolFrict => "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
+            PhysFunctor::Superquadrics => "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
+            PhysFunctor::PolySuperellipsoid => {
+                "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys"
+            }
         }
     }
     /// Can it handle these two materials?
@@ -87,15 +135,28 @@ impl PhysFunctor {
         match self {
             PhysFunctor::Frict => true,
             PhysFunctor::RolFrict => a == MaterialKind::RolFrict && b == MaterialKind::RolFrict,
+            PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid => {
+                let k = |m: MaterialKind| m != MaterialKind::Frict;
+                k(a) && k(b)
+            }
         }
     }
     /// Contact physics of materials `m1`, `m2` for bodies of radii `radii` (Sections 2.2–2.3:
     /// stiffnesses as harmonic means, the smaller friction angle, the larger damping ratio).
-    pub fn make<D: Dim>(self, m1: &Material, m2: &Material, radii: [Real; 2]) -> ContactPhys<D> {
+    /// `wall_first`: body 1 is a wall (used unmixed by the superquadric functors).
+    pub fn make<D: Dim>(self, m1: &Material, m2: &Material, radii: [Real; 2], wall_first: bool) -> ContactPhys<D> {
         let (f1, f2) = (m1.frict(), m2.frict());
         let tan_phi = f1.friction_angle.min(f2.friction_angle).tan();
         let betan = f1.betan.max(f2.betan);
         let betas = f1.betas.max(f2.betas);
+        if matches!(self, PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid) {
+            let ((kn1, ks1), (kn2, ks2)) = (m1.stiffness().unwrap_or((0.0, 0.0)), m2.stiffness().unwrap_or((0.0, 0.0)));
+            return if wall_first {
+                ContactPhys::new(kn1, ks1, f1.friction_angle.tan(), betan, betas, None, radii)
+            } else {
+                ContactPhys::new(harmonic(kn1, kn2), harmonic(ks1, ks2), tan_phi, betan, betas, None, radii)
+            };
+        }
         match (self, m1, m2) {
             (PhysFunctor::RolFrict, Material::RolFrict(a), Material::RolFrict(b)) => {
                 let kn = harmonic(a.kn, b.kn);
@@ -134,6 +195,11 @@ pub enum LawFunctor {
         /// Apply the rolling/twisting moments.
         use_rolling_resistance: bool,
     },
+    /// `SuperquadricsLaw`: the linear law of Eq. (3) with Coulomb friction and viscous damping
+    /// (as `CundallStrack`), on the PCN/GJK contact geometry.
+    Superquadrics,
+    /// `PolySuperellipsoidLaw`: the same law for poly-superellipsoids.
+    PolySuperellipsoid,
 }
 
 impl LawFunctor {
@@ -142,6 +208,8 @@ impl LawFunctor {
         match self {
             LawFunctor::CundallStrack => "Law2_ScGeom_FrictPhys_CundallStrack",
             LawFunctor::RollingResistance { .. } => "RollingResistanceLaw",
+            LawFunctor::Superquadrics => "SuperquadricsLaw",
+            LawFunctor::PolySuperellipsoid => "PolySuperellipsoidLaw",
         }
     }
     /// Whether the rolling/twisting moments are applied.

@@ -75,6 +75,7 @@ macro_rules! body_do {
         }
     }};
 }
+pub(crate) use body_do;
 
 impl PyBody {
     /// Tell the scene (if any) that the body changed how it is bounded or integrated.
@@ -122,6 +123,12 @@ impl PyBody {
             crate::shape::ShapeKind::Sphere => Py::new(py, PySphere { body: owner })?.into_any(),
             crate::shape::ShapeKind::Disk => Py::new(py, PyDisk { body: owner })?.into_any(),
             crate::shape::ShapeKind::Wall => Py::new(py, PyWall { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Superellipsoid => {
+                Py::new(py, super::superquadrics::PySuperquadrics { body: owner })?.into_any()
+            }
+            crate::shape::ShapeKind::PolySuperellipsoid => {
+                Py::new(py, super::superquadrics::PyPolySuperellipsoid { body: owner })?.into_any()
+            }
         })
     }
     /// Material id in `O.materials`.

@@ -42,8 +42,8 @@ pub struct PyBoundFunctor {
 /// Base class of geometry functors (`Ig2_*`).
 #[pyclass(name = "IGeomFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
 pub struct PyGeomFunctor {
-    /// Which shape pair it handles.
-    pub f: RGeom,
+    /// Which shape pairs it handles (and, for the iterative ones, with which algorithm).
+    pub f: Mutex<RGeom>,
 }
 /// Base class of physics functors (`Ip2_*`).
 #[pyclass(name = "IPhysFunctor", module = "sudodem._core", extends = PyFunctor, subclass)]
@@ -115,19 +115,19 @@ functor_class!(
     Ig2SphereSphere,
     "Ig2_Sphere_Sphere_ScGeom",
     PyGeomFunctor,
-    PyGeomFunctor { f: RGeom::SphereSphere },
+    PyGeomFunctor { f: Mutex::new(RGeom::SphereSphere) },
     ["interactionDetectionFactor", "avoidGranularRatcheting"]
 );
 functor_class!(
     Ig2SphereSphere6D,
     "Ig2_Sphere_Sphere_ScGeom6D",
     PyGeomFunctor,
-    PyGeomFunctor { f: RGeom::SphereSphere },
+    PyGeomFunctor { f: Mutex::new(RGeom::SphereSphere) },
     ["interactionDetectionFactor", "avoidGranularRatcheting", "updateRotations", "creep"]
 );
-functor_class!(Ig2WallSphere, "Ig2_Wall_Sphere_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::WallSphere }, []);
-functor_class!(Ig2DiskDisk, "Ig2_Disk_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::DiskDisk }, []);
-functor_class!(Ig2WallDisk, "Ig2_Wall_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: RGeom::WallDisk }, []);
+functor_class!(Ig2WallSphere, "Ig2_Wall_Sphere_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::WallSphere) }, []);
+functor_class!(Ig2DiskDisk, "Ig2_Disk_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::DiskDisk) }, []);
+functor_class!(Ig2WallDisk, "Ig2_Wall_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::WallDisk) }, []);
 functor_class!(
     Ip2Frict,
     "Ip2_FrictMat_FrictMat_FrictPhys",
@@ -148,6 +148,110 @@ functor_class!(
     PyLawFunctor,
     PyLawFunctor { f: Mutex::new(RLaw::CundallStrack) },
     ["neverErase", "sphericalBodies", "traceEnergy"]
+);
+
+functor_class!(
+    Bo1SuperquadricsAabb,
+    "Bo1_Superquadrics_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::Superquadrics },
+    []
+);
+functor_class!(
+    Bo1PolySuperellipsoidAabb,
+    "Bo1_PolySuperellipsoid_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::PolySuperellipsoid },
+    []
+);
+functor_class!(
+    Ig2WallSuperquadrics,
+    "Ig2_Wall_Superquadrics_SuperquadricsGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallSuperquadrics) },
+    []
+);
+functor_class!(
+    Ig2WallPolySuperellipsoid,
+    "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallPolySuperellipsoid) },
+    []
+);
+functor_class!(
+    Ip2Superquadrics,
+    "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::Superquadrics },
+    []
+);
+functor_class!(
+    Ip2PolySuperellipsoid,
+    "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::PolySuperellipsoid },
+    []
+);
+functor_class!(
+    SuperquadricsLawPy,
+    "SuperquadricsLaw",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::Superquadrics) },
+    ["traceEnergy"]
+);
+functor_class!(
+    PolySuperellipsoidLawPy,
+    "PolySuperellipsoidLaw",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::PolySuperellipsoid) },
+    ["traceEnergy"]
+);
+
+/// Geometry functors of smooth superquadrics with a choice of algorithm.
+macro_rules! iterative_geom_class {
+    ($rs:ident, $pyname:literal, $variant:ident, $doc:literal) => {
+        #[doc = $doc]
+        #[pyclass(name = $pyname, module = "sudodem._core", extends = PyGeomFunctor)]
+        pub struct $rs;
+        #[pymethods]
+        impl $rs {
+            #[new]
+            #[pyo3(signature = (algorithm = "hybrid", **kwargs))]
+            fn new(algorithm: &str, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+                let label = label_from(kwargs, $pyname, &[])?;
+                let a = super::superquadrics::parse_algorithm(algorithm)?;
+                Ok(PyClassInitializer::from(PyFunctor { label: Mutex::new(label) })
+                    .add_subclass(PyGeomFunctor { f: Mutex::new(RGeom::$variant(a)) })
+                    .add_subclass($rs))
+            }
+            /// Contact detection algorithm: `'PCN'` (Algorithm 1), `'GJK'` (Algorithm 2 on the
+            /// eroded shapes) or `'hybrid'` (Algorithm 3).
+            #[getter]
+            fn algorithm(slf: PyRef<'_, Self>) -> &'static str {
+                slf.as_super().f.lock().unwrap().algorithm().name()
+            }
+            #[setter]
+            fn set_algorithm(slf: PyRef<'_, Self>, v: &str) -> PyResult<()> {
+                let a = super::superquadrics::parse_algorithm(v)?;
+                *slf.as_super().f.lock().unwrap() = RGeom::$variant(a);
+                Ok(())
+            }
+        }
+    };
+}
+iterative_geom_class!(
+    Ig2Superquadrics,
+    "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom",
+    Superquadrics,
+    "`Ig2_Superquadrics_Superquadrics_SuperquadricsGeom(algorithm='hybrid')`: superellipsoids with \
+     superellipsoids, poly-superellipsoids or spheres, by PCN, GJK or the hybrid."
+);
+iterative_geom_class!(
+    Ig2PolySuperellipsoid,
+    "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom",
+    PolySuperellipsoid,
+    "`Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom(algorithm='hybrid')`: \
+     poly-superellipsoids with poly-superellipsoids, superellipsoids or spheres."
 );
 
 /// `RollingResistanceLaw(use_rolling_resistance=True)`: the linear law plus, when enabled, the
@@ -225,14 +329,22 @@ impl PyEngine {
             return Ok(());
         }
         let mut laws = vec![];
+        let mut geoms = vec![];
         for f in &self.functors {
             if let Ok(l) = f.bind(py).cast::<PyLawFunctor>() {
                 laws.push(*l.borrow().f.lock().unwrap());
+            }
+            if let Ok(g) = f.bind(py).cast::<PyGeomFunctor>() {
+                geoms.push(*g.borrow().f.lock().unwrap());
             }
         }
         self.with(py, |s, _| {
             if let Engine::InteractionLoop(l) = &mut s.engine {
                 l.law_functors = laws;
+                if l.geom_functors != geoms {
+                    l.geom_functors = geoms;
+                    l.invalidate();
+                }
             }
             Ok(())
         })
@@ -546,7 +658,7 @@ impl PyInteractionLoop {
                         type_name(f)
                     ))
                 })?;
-                g.push(b.borrow().f);
+                g.push(*b.borrow().f.lock().unwrap());
                 objs.push(f.clone().unbind());
             }
         }

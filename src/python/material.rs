@@ -2,7 +2,7 @@
 //! constructors and attributes named as in SudoDEM.
 
 use super::handle::{sim_err, SceneHandle};
-use crate::material::{FrictMat, Material, RolFrictMat};
+use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -33,8 +33,28 @@ pub struct PyFrictMat;
 #[pyclass(name = "RolFrictMat", module = "sudodem._core", extends = PyFrictMat)]
 pub struct PyRolFrictMat;
 
+/// `SuperquadricsMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
+/// linear contact stiffnesses for superellipsoids (Eq. 3).
+#[pyclass(name = "SuperquadricsMat", module = "sudodem._core", extends = PyMaterial)]
+pub struct PySuperquadricsMat;
+
+/// `PolySuperellipsoidMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
+/// linear contact stiffnesses for poly-superellipsoids (Eq. 3).
+#[pyclass(name = "PolySuperellipsoidMat", module = "sudodem._core", extends = PyMaterial)]
+pub struct PyPolySuperellipsoidMat;
+
 const FRICT_ATTRS: &[&str] = &["young", "poisson", "frictionAngle", "density", "betan", "betas"];
 const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
+const KNKS_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "betas"];
+
+/// The attribute names of a material's class.
+fn attrs_of(m: &Material) -> Vec<&'static str> {
+    match m {
+        Material::Frict(_) => FRICT_ATTRS.to_vec(),
+        Material::RolFrict(_) => FRICT_ATTRS.iter().chain(ROL_ATTRS).copied().collect(),
+        Material::Superquadrics(_) | Material::PolySuperellipsoid(_) => KNKS_ATTRS.to_vec(),
+    }
+}
 
 fn get_f(m: &Material, name: &str) -> Option<f64> {
     let f = m.frict();
@@ -55,6 +75,11 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
                 "etaTwist" => r.eta_twist,
                 _ => return None,
             },
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => match name {
+                "Kn" => k.kn,
+                "Ks" => k.ks,
+                _ => return None,
+            },
             _ => return None,
         },
     };
@@ -62,6 +87,17 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
 }
 
 fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
+    if let Material::Superquadrics(k) | Material::PolySuperellipsoid(k) = m {
+        match name {
+            "Kn" => k.kn = v,
+            "Ks" => k.ks = v,
+            "young" | "poisson" => return false,
+            _ => {}
+        }
+        if name == "Kn" || name == "Ks" {
+            return true;
+        }
+    }
     if let Material::RolFrict(r) = m {
         let slot = match name {
             "Kn" => Some(&mut r.kn),
@@ -101,10 +137,14 @@ fn from_kwargs(mut m: Material, kwargs: Option<&Bound<'_, PyDict>>, class: &str)
                 label = v.extract()?;
                 continue;
             }
+            if matches!(name.as_str(), "IsSplitable" | "strength")
+                && matches!(m, Material::Superquadrics(_) | Material::PolySuperellipsoid(_))
+            {
+                continue; // accepted for SudoDEM scripts; unused there too
+            }
             let x: f64 = v.extract().map_err(|_| PyTypeError::new_err(format!("{class}: {name} must be a number")))?;
             if !set_f(&mut m, &name, x) {
-                let allowed: Vec<&str> =
-                    FRICT_ATTRS.iter().chain(if class == "RolFrictMat" { ROL_ATTRS } else { &[] }).copied().collect();
+                let allowed = attrs_of(&m);
                 return Err(PyTypeError::new_err(format!(
                     "{class}: unknown attribute '{name}' (allowed: label, {})",
                     allowed.join(", ")
@@ -139,6 +179,29 @@ impl PyRolFrictMat {
     }
 }
 
+#[pymethods]
+impl PySuperquadricsMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) = from_kwargs(Material::Superquadrics(KnKsMat::default()), kwargs, "SuperquadricsMat")?;
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PySuperquadricsMat))
+    }
+}
+
+#[pymethods]
+impl PyPolySuperellipsoidMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) =
+            from_kwargs(Material::PolySuperellipsoid(KnKsMat::default()), kwargs, "PolySuperellipsoidMat")?;
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PyPolySuperellipsoidMat))
+    }
+}
+
 impl PyMaterial {
     /// Run `f` on the material data (locking the scene for attached materials).
     pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>) -> PyResult<R> {
@@ -169,6 +232,12 @@ impl PyMaterial {
             Material::RolFrict(_) => {
                 Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat).add_subclass(PyRolFrictMat))?
                     .into_any()
+            }
+            Material::Superquadrics(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PySuperquadricsMat))?.into_any()
+            }
+            Material::PolySuperellipsoid(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PyPolySuperellipsoidMat))?.into_any()
             }
         })
     }
@@ -221,21 +290,14 @@ impl PyMaterial {
     fn __dir__(&self, py: Python<'_>) -> PyResult<Vec<String>> {
         self.with(py, |m, _| {
             let mut v: Vec<String> = vec!["id".into(), "label".into()];
-            v.extend(FRICT_ATTRS.iter().map(|s| s.to_string()));
-            if matches!(m, Material::RolFrict(_)) {
-                v.extend(ROL_ATTRS.iter().map(|s| s.to_string()));
-            }
+            v.extend(attrs_of(m).iter().map(|s| s.to_string()));
             Ok(v)
         })
     }
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let id = self.id();
         self.with(py, |m, l| {
-            let names: Vec<&str> = FRICT_ATTRS
-                .iter()
-                .chain(if matches!(m, Material::RolFrict(_)) { ROL_ATTRS } else { &[] })
-                .copied()
-                .collect();
+            let names = attrs_of(m);
             let attrs: Vec<String> = names.iter().map(|n| format!("{n}={}", get_f(m, n).unwrap())).collect();
             Ok(format!("<{} #{id} '{l}' {}>", m.kind().name(), attrs.join(", ")))
         })

@@ -5,6 +5,7 @@ pub mod engines;
 pub mod handle;
 pub mod material;
 pub mod omega;
+pub mod superquadrics;
 pub mod values;
 
 use pyo3::prelude::*;
@@ -32,6 +33,21 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<material::PyMaterial>()?;
     m.add_class::<material::PyFrictMat>()?;
     m.add_class::<material::PyRolFrictMat>()?;
+    m.add_class::<material::PySuperquadricsMat>()?;
+    m.add_class::<material::PyPolySuperellipsoidMat>()?;
+    m.add_class::<superquadrics::PySuperquadrics>()?;
+    m.add_class::<superquadrics::PyPolySuperellipsoid>()?;
+    m.add_class::<superquadrics::PyContactGeometry>()?;
+    m.add_class::<Bo1SuperquadricsAabb>()?;
+    m.add_class::<Bo1PolySuperellipsoidAabb>()?;
+    m.add_class::<Ig2Superquadrics>()?;
+    m.add_class::<Ig2PolySuperellipsoid>()?;
+    m.add_class::<Ig2WallSuperquadrics>()?;
+    m.add_class::<Ig2WallPolySuperellipsoid>()?;
+    m.add_class::<Ip2Superquadrics>()?;
+    m.add_class::<Ip2PolySuperellipsoid>()?;
+    m.add_class::<SuperquadricsLawPy>()?;
+    m.add_class::<PolySuperellipsoidLawPy>()?;
     m.add_class::<PyFunctor>()?;
     m.add_class::<PyBoundFunctor>()?;
     m.add_class::<PyGeomFunctor>()?;
@@ -61,6 +77,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(omega::_unbalanced_force, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_kinetic_energy, m)?)?;
     m.add_function(wrap_pyfunction!(omega::set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(superquadrics::_superquadric, m)?)?;
+    m.add_function(wrap_pyfunction!(superquadrics::_contact, m)?)?;
+    m.add_function(wrap_pyfunction!(superquadrics::_contact_stats, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -302,11 +302,12 @@ impl Omega {
             }
             return Ok(());
         }
-        let target = if nSteps < 0 {
-            None
-        } else {
+        let target = {
             let mut g = self.h.lock(py);
-            Some(crate::with_scene!(&mut *g, s, D => s.iter) + nSteps as u64)
+            crate::with_scene!(&mut *g, s, D => {
+                s.reset_contact_stats();
+                (nSteps >= 0).then(|| s.iter + nSteps as u64)
+            })
         };
         for e in self.h.py_engines.lock().unwrap().iter() {
             e.bind(py).cast::<PyEngine>()?.borrow().sync_functors(py)?;
@@ -877,6 +878,7 @@ const GEOM_ATTRS: &[&str] = &[
     "point1",
     "point2",
     "shearInc",
+    "contactAngle",
     "refR1",
     "refR2",
 ];
@@ -906,6 +908,12 @@ fn geom_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: 
         "point1" => D::v_to_py(py, &g.point1())?,
         "point2" => D::v_to_py(py, &g.point2())?,
         "shearInc" => D::v_to_py(py, &g.shear_inc)?,
+        "contactAngle" => {
+            let n = &g.normal;
+            let (nx, ny, nz) = (n.get(0), n.get(1), if D::N == 3 { n.get(2) } else { 0.0 });
+            let a = super::superquadrics::contact_angle(nx, ny, nz);
+            Py::new(py, super::values::Vector2::from_arr(a))?.into_any()
+        }
         "refR1" => f(c.phys.radii[0])?,
         "refR2" => f(c.phys.radii[1])?,
         _ => return Ok(None),

@@ -28,6 +28,10 @@ pub enum ShapeKind {
     Disk,
     /// An infinite axis-aligned plane (3D) or line (2D).
     Wall,
+    /// A superellipsoid (3D; SudoDEM's `Superquadrics`).
+    Superellipsoid,
+    /// A poly-superellipsoid (3D).
+    PolySuperellipsoid,
 }
 
 impl ShapeKind {
@@ -37,7 +41,15 @@ impl ShapeKind {
             ShapeKind::Sphere => "Sphere",
             ShapeKind::Disk => "Disk",
             ShapeKind::Wall => "Wall",
+            ShapeKind::Superellipsoid => "Superquadrics",
+            ShapeKind::PolySuperellipsoid => "PolySuperellipsoid",
         }
+    }
+    /// Number of kinds (for per-kind-pair tables).
+    pub const COUNT: usize = 5;
+    /// Dense index in `0..COUNT`.
+    pub fn index(self) -> usize {
+        self as usize
     }
 }
 
@@ -69,6 +81,21 @@ pub enum Shape3 {
     Sphere(Sphere),
     /// Infinite axis-aligned plane.
     Wall(Wall),
+    /// Superellipsoid (Eq. 6).
+    Superellipsoid(Superellipsoid),
+    /// Poly-superellipsoid (Eqs. 7–8).
+    PolySuperellipsoid(PolySuperellipsoid),
+}
+
+impl Shape3 {
+    /// Mass properties (density 1, shape frame) of the shapes that have them beyond a sphere's.
+    pub fn mass_properties(&self) -> Option<&MassProperties> {
+        match self {
+            Shape3::Superellipsoid(s) => Some(s.mass_properties()),
+            Shape3::PolySuperellipsoid(s) => Some(s.mass_properties()),
+            _ => None,
+        }
+    }
 }
 
 /// Shapes of the 2D engine.
@@ -85,30 +112,53 @@ impl ShapeSet<D3> for Shape3 {
         match self {
             Shape3::Sphere(_) => ShapeKind::Sphere,
             Shape3::Wall(_) => ShapeKind::Wall,
+            Shape3::Superellipsoid(_) => ShapeKind::Superellipsoid,
+            Shape3::PolySuperellipsoid(_) => ShapeKind::PolySuperellipsoid,
         }
     }
-    fn aabb(&self, pos: &<D3 as Dim>::V, _ori: &<D3 as Dim>::R) -> Aabb<D3> {
+    fn aabb(&self, pos: &<D3 as Dim>::V, ori: &<D3 as Dim>::R) -> Aabb<D3> {
         match self {
             Shape3::Sphere(s) => s.aabb::<D3>(pos),
             Shape3::Wall(w) => w.aabb::<D3>(pos),
+            Shape3::Superellipsoid(s) => {
+                let (p, q) = s.mass_properties().shape_pose(pos, ori);
+                s.aabb(&p, &q)
+            }
+            Shape3::PolySuperellipsoid(s) => {
+                let (p, q) = s.mass_properties().shape_pose(pos, ori);
+                s.aabb(&p, &q)
+            }
         }
     }
     fn color(&self) -> [Real; 3] {
         match self {
             Shape3::Wall(w) => w.color,
             Shape3::Sphere(s) => s.color,
+            Shape3::Superellipsoid(s) => s.color,
+            Shape3::PolySuperellipsoid(s) => s.color,
         }
     }
     fn set_color(&mut self, c: [Real; 3]) {
         match self {
             Shape3::Wall(w) => w.color = c,
             Shape3::Sphere(s) => s.color = c,
+            Shape3::Superellipsoid(s) => s.color = c,
+            Shape3::PolySuperellipsoid(s) => s.color = c,
         }
     }
     fn radius(&self) -> Option<Real> {
         match self {
             Shape3::Wall(_) => None,
             Shape3::Sphere(s) => Some(s.radius),
+            Shape3::Superellipsoid(s) => Some(s.equivalent_radius()),
+            Shape3::PolySuperellipsoid(s) => Some(s.equivalent_radius()),
+        }
+    }
+    fn bounding_radius(&self) -> Option<Real> {
+        match self {
+            Shape3::Superellipsoid(s) => Some(s.bounding_radius(&s.mass_centre())),
+            Shape3::PolySuperellipsoid(s) => Some(s.bounding_radius(&s.mass_centre())),
+            _ => self.radius(),
         }
     }
 }

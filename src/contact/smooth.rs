@@ -1,0 +1,118 @@
+//! Contacts of smooth convex shapes with a support map — superellipsoids, poly-superellipsoids
+//! and spheres, in any pairing — by PCN, GJK or the hybrid (Sections 4–6), and of such shapes
+//! with infinite walls (exact, through the support point along the wall normal).
+
+use super::hybrid::{self, Algorithm};
+use super::pcn::Outcome;
+use super::support::Placed;
+use super::{QueryStats, Touch};
+use crate::math::{Linear, Real, Vec3, D3};
+use crate::shape::Wall;
+
+/// Contact of two placed smooth shapes (A is body 1). `warm` is the normal of the previous step
+/// (Algorithm 1's cached angles); without it the search starts from the line of mass centres.
+pub fn smooth_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>, algo: Algorithm) -> (Option<Touch<D3>>, QueryStats) {
+    let c0 = match warm {
+        Some(n) if n.norm_squared() > 0.5 => *n,
+        _ => {
+            let d = b.centre - a.centre;
+            let l = d.norm();
+            if l > 0.0 {
+                d / l
+            } else {
+                Vec3::x()
+            }
+        }
+    };
+    let (out, used_gjk) = hybrid::run(a, b, &c0, algo);
+    let stats = QueryStats {
+        iterations: out.iterations,
+        support_calls: out.support_calls,
+        used_gjk,
+        converged: out.outcome != Outcome::Slow,
+    };
+    let depth = out.depth();
+    if out.outcome == Outcome::Separated || !(depth > 0.0) || !out.c.is_finite() || !depth.is_finite() {
+        return (None, stats);
+    }
+    let touch = Touch {
+        normal: out.c,
+        depth,
+        point1: out.pa,
+        point2: out.pb,
+        contact_point: (out.pa + out.pb) * 0.5,
+        radii: [a.radius, b.radius],
+    };
+    (Some(touch), stats)
+}
+
+/// Contact of an infinite wall (body 1, plane position `pw`) with a placed smooth shape: the
+/// normal is the wall's `sense` (for `sense = 0` the side of the shape's mass centre), the deepest
+/// point of the shape is its support point along the inward normal.
+pub fn wall_smooth(w: &Wall, pw: &Vec3, b: &Placed) -> Option<Touch<D3>> {
+    let k = w.axis;
+    let side: Real = match w.sense {
+        0 => {
+            if b.centre[k] >= pw[k] {
+                1.0
+            } else {
+                -1.0
+            }
+        }
+        s => s as Real,
+    };
+    let normal = <D3 as crate::math::Dim>::unit(k) * side;
+    let p = b.support(&-normal);
+    let depth = (pw[k] - p[k]) * side;
+    if !(depth > 0.0) {
+        return None;
+    }
+    let point1 = p + normal * depth;
+    Some(Touch { normal, depth, point1, point2: p, contact_point: (point1 + p) * 0.5, radii: [b.radius, b.radius] })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::query;
+    use crate::math::Quat;
+    use crate::shape::{PolySuperellipsoid, Shape3, Sphere, Superellipsoid};
+
+    const ALGOS: [Algorithm; 3] = [Algorithm::Pcn, Algorithm::Gjk, Algorithm::Hybrid];
+
+    #[test]
+    fn round_superellipsoids_are_spheres() {
+        let a = Shape3::Superellipsoid(Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap());
+        let b = Shape3::Sphere(Sphere::new(0.5).unwrap());
+        let dir = Vec3::new(0.3, -0.5, 0.8).normalize();
+        let qa = Quat::from_euler_angles(0.3, 0.2, 1.0);
+        for algo in ALGOS {
+            let (t, s) = query(&a, &Vec3::zeros(), &qa, &b, &(dir * 1.42), &Quat::identity(), algo, None);
+            let t = t.unwrap_or_else(|| panic!("{algo:?} {s:?}"));
+            assert!((t.depth - 0.08).abs() < 1e-9, "{algo:?} {t:?} {s:?}");
+            assert!((t.normal - dir).norm() < 1e-6, "{algo:?}");
+            let (t, _) = query(&a, &Vec3::zeros(), &qa, &b, &(dir * 1.52), &Quat::identity(), algo, None);
+            assert!(t.is_none(), "{algo:?}");
+        }
+    }
+
+    #[test]
+    fn blocky_face_to_face() {
+        let a = Shape3::Superellipsoid(Superellipsoid::new(1.0, 1.0, 1.0, 0.2, 0.2).unwrap());
+        let b = Shape3::PolySuperellipsoid(PolySuperellipsoid::new([1.0, 1.0], [1.0, 1.0], [1.0, 1.0], 0.2, 0.2).unwrap());
+        for algo in ALGOS {
+            let (t, s) = query(
+                &a,
+                &Vec3::zeros(),
+                &Quat::identity(),
+                &b,
+                &Vec3::new(1.95, 0.3, -0.2),
+                &Quat::from_euler_angles(0.001, 0.0, 0.002),
+                algo,
+                None,
+            );
+            let t = t.unwrap_or_else(|| panic!("{algo:?} {s:?}"));
+            eprintln!("{algo:?}: depth {} n {:?} {s:?}", t.depth, t.normal);
+        }
+    }
+}
