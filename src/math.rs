@@ -296,11 +296,27 @@ impl Dim for D3 {
         let l_world = q * q.inverse_transform_vector(w).component_mul(inertia) + t * dt;
         let mut lb = q.inverse_transform_vector(&l_world);
         let mut q = *q;
+        let inv = Vec3::new(dt / inertia.x, dt / inertia.y, dt / inertia.z);
         for (axis, frac) in [(0usize, 0.5), (1, 0.5), (2, 1.0), (1, 0.5), (0, 0.5)] {
-            let phi = frac * dt * lb[axis] / inertia[axis];
-            let r = Quat::from_axis_angle(&Vec3::ith_axis(axis), phi);
-            q *= r;
-            lb = r.inverse_transform_vector(&lb);
+            let phi = frac * lb[axis] * inv[axis];
+            // Rotation by phi about the body axis: half-angle sine/cosine (Taylor series for the
+            // small angles of a DEM step, exact to round-off below 1e-3 rad).
+            let h = 0.5 * phi;
+            let (s, c) = if h.abs() < 1e-3 {
+                let h2 = h * h;
+                (h * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0)), 1.0 - h2 / 2.0 * (1.0 - h2 / 12.0))
+            } else {
+                h.sin_cos()
+            };
+            let mut v = Vec3::zeros();
+            v[axis] = s;
+            q *= Quat::new_unchecked(nalgebra::Quaternion::from_parts(c, v));
+            // lb in the rotated frame: rotate its other two components by -phi.
+            let (cp, sp) = (c * c - s * s, 2.0 * s * c);
+            let (j, k) = ((axis + 1) % 3, (axis + 2) % 3);
+            let (lj, lk) = (lb[j], lb[k]);
+            lb[j] = cp * lj + sp * lk;
+            lb[k] = -sp * lj + cp * lk;
         }
         q.renormalize();
         (q, q * lb.component_div(inertia))

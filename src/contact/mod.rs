@@ -68,11 +68,24 @@ pub struct PairQuery<'a, D: Dim> {
 
 /// Contact detection between two shapes of a dimension.
 pub trait NarrowPhase<D: Dim> {
+    /// Whether the shape has a per-step [`NarrowPhase::pose`] (support-map shapes).
+    fn needs_pose(shape: &Self) -> bool;
+    /// World placement of the shape frame, computed once per body and step before the pair
+    /// queries, so that a body in many pairs is placed once.
+    fn pose(shape: &Self, state: &State<D>) -> support::Pose;
     /// Geometry of the pair (`a` is body 1), or `None` when not touching; plus the work done
-    /// when the pair is solved iteratively. Pairs no functor can handle also give `None` (the
-    /// interaction loop reports them as errors first).
-    fn collide(a: &Self, sa: &State<D>, b: &Self, sb: &State<D>, q: &PairQuery<D>)
-        -> (Option<Touch<D>>, Option<QueryStats>);
+    /// when the pair is solved iteratively. `pa`, `pb` are the bodies' [`NarrowPhase::pose`]s.
+    /// Pairs no functor can handle also give `None` (the interaction loop reports them first).
+    #[allow(clippy::too_many_arguments)]
+    fn collide(
+        a: &Self,
+        sa: &State<D>,
+        pa: &support::Pose,
+        b: &Self,
+        sb: &State<D>,
+        pb: &support::Pose,
+        q: &PairQuery<D>,
+    ) -> (Option<Touch<D>>, Option<QueryStats>);
 }
 
 /// Rank deciding which body of a pair is body 1 (lower rank first): unbounded shapes such
@@ -86,11 +99,21 @@ pub fn first_rank(k: ShapeKind) -> u8 {
 
 impl NarrowPhase<D3> for Shape3 {
     #[inline]
+    fn needs_pose(shape: &Self) -> bool {
+        shape.mass_properties().is_some()
+    }
+    #[inline]
+    fn pose(shape: &Self, state: &State<D3>) -> support::Pose {
+        support::Pose::of(shape, &state.pos, &state.ori)
+    }
+    #[inline]
     fn collide(
         a: &Self,
         sa: &State<D3>,
+        pose_a: &support::Pose,
         b: &Self,
         sb: &State<D3>,
+        pose_b: &support::Pose,
         q: &PairQuery<D3>,
     ) -> (Option<Touch<D3>>, Option<QueryStats>) {
         match (a, b) {
@@ -98,11 +121,11 @@ impl NarrowPhase<D3> for Shape3 {
                 (sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos), None)
             }
             (Shape3::Wall(w), Shape3::Sphere(s)) => (wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos), None),
-            (Shape3::Wall(w), _) => match Placed::new(b, &sb.pos, &sb.ori) {
+            (Shape3::Wall(w), _) => match Placed::with_pose(b, &sb.pos, pose_b) {
                 Some(pb) => (smooth::wall_smooth(w, &sa.pos, &pb), None),
                 None => (None, None),
             },
-            _ => match (Placed::new(a, &sa.pos, &sa.ori), Placed::new(b, &sb.pos, &sb.ori)) {
+            _ => match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                 (Some(pa), Some(pb)) => {
                     let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.algo);
                     (t, Some(s))
@@ -115,11 +138,21 @@ impl NarrowPhase<D3> for Shape3 {
 
 impl NarrowPhase<D2> for Shape2 {
     #[inline]
+    fn needs_pose(_: &Self) -> bool {
+        false
+    }
+    #[inline]
+    fn pose(_: &Self, _: &State<D2>) -> support::Pose {
+        support::Pose::default()
+    }
+    #[inline]
     fn collide(
         a: &Self,
         sa: &State<D2>,
+        _: &support::Pose,
         b: &Self,
         sb: &State<D2>,
+        _: &support::Pose,
         _q: &PairQuery<D2>,
     ) -> (Option<Touch<D2>>, Option<QueryStats>) {
         let t = match (a, b) {
@@ -151,7 +184,8 @@ pub fn query(
     if first_rank(b.kind()) < first_rank(a.kind()) {
         // The functors take walls first: swap, then express the result from a to b again.
         let w = warm.map(|n| -n);
-        let (t, s) = Shape3::collide(b, &sb, a, &sa, &PairQuery { warm: w.as_ref(), algo });
+        let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
+        let (t, s) = Shape3::collide(b, &sb, &pb, a, &sa, &pa, &PairQuery { warm: w.as_ref(), algo });
         let t = t.map(|t| Touch {
             normal: -t.normal,
             point1: t.point2,
@@ -161,6 +195,7 @@ pub fn query(
         });
         return (t, s.unwrap_or_default());
     }
-    let (t, s) = Shape3::collide(a, &sa, b, &sb, &PairQuery { warm, algo });
+    let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
+    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, algo });
     (t, s.unwrap_or_default())
 }

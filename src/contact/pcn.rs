@@ -34,7 +34,7 @@ pub struct PcnSettings {
 
 impl Default for PcnSettings {
     fn default() -> Self {
-        PcnSettings { max_iterations: 50, angle_tol: 1e-5, step_tol: 1e-12, tau: 1e-3, fd_step: 1e-7 }
+        PcnSettings { max_iterations: 50, angle_tol: 1e-3, step_tol: 1e-12, tau: 1e-3, fd_step: 1e-7 }
     }
 }
 

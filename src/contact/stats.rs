@@ -56,6 +56,9 @@ impl ContactStats {
     /// The smallest iteration count `k` such that at least fraction `q` of the queries took `k`
     /// iterations or fewer (e.g. `q = 0.99` for the 99th percentile).
     pub fn percentile(&self, q: f64) -> u32 {
+        if self.calls == 0 {
+            return 0;
+        }
         let target = (q * self.calls as f64).ceil() as u64;
         let mut acc = 0;
         for (k, &h) in self.histogram.iter().enumerate() {

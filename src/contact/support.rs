@@ -40,6 +40,35 @@ pub struct Placed<'a> {
     pub radius: Real,
 }
 
+/// World placement of a shape's geometric frame, computed once per body and step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// World position of the shape frame's origin.
+    pub origin: Vec3,
+    /// Rotation matrix shape frame → world.
+    pub rot: Matrix3<Real>,
+}
+
+impl Default for Pose {
+    fn default() -> Self {
+        Pose { origin: Vec3::zeros(), rot: Matrix3::identity() }
+    }
+}
+
+impl Pose {
+    /// The placement of the shape frame of a body at `pos` (mass centre) with orientation `ori`
+    /// (principal axes); the body frame itself for shapes without mass properties (spheres).
+    pub fn of(shape: &Shape3, pos: &Vec3, ori: &Quat) -> Pose {
+        match shape.mass_properties() {
+            Some(mp) => {
+                let (o, q) = mp.shape_pose(pos, ori);
+                Pose { origin: o, rot: *q.to_rotation_matrix().matrix() }
+            }
+            None => Pose { origin: *pos, rot: *ori.to_rotation_matrix().matrix() },
+        }
+    }
+}
+
 impl<'a> Placed<'a> {
     /// World support point along `n` (non-zero).
     #[inline]
@@ -54,6 +83,12 @@ impl<'a> Placed<'a> {
     /// Place a 3D shape whose body state is `pos` (mass centre), `ori` (principal axes).
     /// `None` for shapes without a support map (walls).
     pub fn new(shape: &'a Shape3, pos: &Vec3, ori: &Quat) -> Option<Placed<'a>> {
+        Self::with_pose(shape, pos, &Pose::of(shape, pos, ori))
+    }
+
+    /// Place a 3D shape with mass centre `pos` whose shape frame is at `pose` (see [`Pose::of`]).
+    #[inline]
+    pub fn with_pose(shape: &'a Shape3, pos: &Vec3, pose: &Pose) -> Option<Placed<'a>> {
         match shape {
             Shape3::Sphere(s) => Some(Placed {
                 local: Local::Ball(s.radius),
@@ -64,33 +99,24 @@ impl<'a> Placed<'a> {
                 min_size: s.radius,
                 radius: s.radius,
             }),
-            Shape3::Superellipsoid(s) => {
-                let mp = s.mass_properties();
-                let (o, q) = mp.shape_pose(pos, ori);
-                let r = s.radii();
-                Some(Placed {
-                    local: Local::Superellipsoid(s),
-                    origin: o,
-                    rot: *q.to_rotation_matrix().matrix(),
-                    centre: *pos,
-                    bound: s.bounding_radius(&mp.centre),
-                    min_size: r.min(),
-                    radius: s.equivalent_radius(),
-                })
-            }
-            Shape3::PolySuperellipsoid(s) => {
-                let mp = s.mass_properties();
-                let (o, q) = mp.shape_pose(pos, ori);
-                Some(Placed {
-                    local: Local::PolySuperellipsoid(s),
-                    origin: o,
-                    rot: *q.to_rotation_matrix().matrix(),
-                    centre: *pos,
-                    bound: s.bounding_radius(&mp.centre),
-                    min_size: s.radii_plus().min().min(s.radii_minus().min()),
-                    radius: s.equivalent_radius(),
-                })
-            }
+            Shape3::Superellipsoid(s) => Some(Placed {
+                local: Local::Superellipsoid(s),
+                origin: pose.origin,
+                rot: pose.rot,
+                centre: *pos,
+                bound: s.bounding_radius_about_mass_centre(),
+                min_size: s.radii().min(),
+                radius: s.equivalent_radius(),
+            }),
+            Shape3::PolySuperellipsoid(s) => Some(Placed {
+                local: Local::PolySuperellipsoid(s),
+                origin: pose.origin,
+                rot: pose.rot,
+                centre: *pos,
+                bound: s.bounding_radius_about_mass_centre(),
+                min_size: s.radii_plus().min().min(s.radii_minus().min()),
+                radius: s.equivalent_radius(),
+            }),
             Shape3::Wall(_) => None,
         }
     }

@@ -2,6 +2,7 @@
 //! interactions; then the deterministic force assembly, in parallel over bodies.
 
 use crate::body::Body;
+use crate::contact::support::Pose;
 use crate::contact::{Algorithm, ContactStats, NarrowPhase, PairQuery, StatsSink};
 use crate::error::SimError;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
@@ -29,6 +30,9 @@ pub struct InteractionLoop {
     /// the bodies.
     #[serde(skip)]
     spheres: Vec<[Real; 4]>,
+    /// Per body: the narrow phase's placement data (support-map shapes only), once per step.
+    #[serde(skip)]
+    poses: Vec<Pose>,
     /// Algorithm per pair of shape kinds (from the functors, at the check).
     #[serde(skip)]
     algos: [[Algorithm; ShapeKind::COUNT]; ShapeKind::COUNT],
@@ -57,6 +61,7 @@ impl InteractionLoop {
             law_functors: law,
             checked_version: None,
             spheres: vec![],
+            poses: vec![],
             algos: Default::default(),
             stats: StatsSink::default(),
         }
@@ -214,8 +219,20 @@ impl InteractionLoop {
             }
             s[3] = b.shape.bounding_radius().unwrap_or(Real::INFINITY);
         });
+        let mut poses = std::mem::take(&mut self.poses);
+        let any_pose = bodies.iter().any(|b| <D::Shape as NarrowPhase<D>>::needs_pose(&b.shape));
+        if any_pose {
+            poses.resize(bodies.len(), Pose::default());
+            parallel::for_each_mut(&mut poses, 1024, |k, p| {
+                let b = &bodies[k];
+                if <D::Shape as NarrowPhase<D>>::needs_pose(&b.shape) {
+                    *p = <D::Shape as NarrowPhase<D>>::pose(&b.shape, &b.state);
+                }
+            });
+        }
         let this = &*self;
         let sph = &spheres;
+        let pos_ref = &poses;
         let step = |i: &mut Interaction<D>| -> Option<ContactForce<D>> {
             let (a, b) = (&sph[i.id1 as usize], &sph[i.id2 as usize]);
             let rs = a[3] + b[3];
@@ -228,7 +245,7 @@ impl InteractionLoop {
                     return None;
                 }
             }
-            update_interaction(this, i, bodies, materials, dt, iter, rolling)
+            update_interaction(this, i, bodies, pos_ref, materials, dt, iter, rolling)
         };
         // The forces of the real contacts, in interaction order (rayon's collect keeps it), then
         // the force assembly over them: every body receives its contributions in interaction
@@ -245,6 +262,7 @@ impl InteractionLoop {
             records.extend(list.par_iter_mut().with_min_len(1024).filter_map(step).collect_vec_list());
         }
         self.spheres = spheres;
+        self.poses = poses;
         let fb = &mut scene.forces.fb;
         for r in records.iter().flatten() {
             let (a, b) = (r.id1 as usize, r.id2 as usize);
@@ -262,6 +280,7 @@ fn update_interaction<D: Dim>(
     lp: &InteractionLoop,
     i: &mut Interaction<D>,
     bodies: &[Body<D>],
+    poses: &[Pose],
     materials: &[Material],
     dt: Real,
     iter: i64,
@@ -270,7 +289,17 @@ fn update_interaction<D: Dim>(
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
     let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
     let q = PairQuery { warm: i.contact.as_ref().map(|c| &c.geom.normal), algo: lp.algos[k1.index()][k2.index()] };
-    let (t, st) = <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, &b2.shape, &b2.state, &q);
+    let def = Pose::default();
+    let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
+    let (t, st) = <D::Shape as NarrowPhase<D>>::collide(
+        &b1.shape,
+        &b1.state,
+        pose(i.id1),
+        &b2.shape,
+        &b2.state,
+        pose(i.id2),
+        &q,
+    );
     if let Some(st) = st {
         lp.stats.record(&st, t.is_some());
     }

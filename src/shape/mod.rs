@@ -156,8 +156,8 @@ impl ShapeSet<D3> for Shape3 {
     }
     fn bounding_radius(&self) -> Option<Real> {
         match self {
-            Shape3::Superellipsoid(s) => Some(s.bounding_radius(&s.mass_centre())),
-            Shape3::PolySuperellipsoid(s) => Some(s.bounding_radius(&s.mass_centre())),
+            Shape3::Superellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
+            Shape3::PolySuperellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
             _ => self.radius(),
         }
     }

@@ -42,6 +42,10 @@ pub struct PolySuperellipsoid {
     minus: Vec3,
     oct: Octants,
     mass: MassProperties,
+    /// Radius of the sphere of equal volume (cached).
+    req: Real,
+    /// Radius of the enclosing sphere about the mass centre (cached).
+    bound: Real,
     /// Display colour.
     pub color: [Real; 3],
 }
@@ -82,7 +86,10 @@ impl PolySuperellipsoid {
         let plus = Vec3::new(rx[0], ry[0], rz[0]);
         let minus = Vec3::new(rx[1], ry[1], rz[1]);
         let mass = MassProperties::from_octants(&plus, &minus, eps1, eps2);
-        Ok(PolySuperellipsoid { plus, minus, oct: Octants::new(eps1, eps2), mass, color: [0.8, 0.8, 0.8] })
+        let mut sh = PolySuperellipsoid { plus, minus, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
+        sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
+        sh.bound = sh.bounding_radius(&sh.mass.centre);
+        Ok(sh)
     }
 
     /// The poly-superellipsoid of Eq. (9): principal lengths `l = [lx, ly, lz]` (finite, > 0) and
@@ -194,7 +201,11 @@ impl PolySuperellipsoid {
     }
     /// Radius of the sphere of equal volume.
     pub fn equivalent_radius(&self) -> Real {
-        (3.0 * self.mass.volume / (4.0 * PI)).cbrt()
+        self.req
+    }
+    /// Radius of the sphere about the mass centre enclosing the shape.
+    pub fn bounding_radius_about_mass_centre(&self) -> Real {
+        self.bound
     }
     /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
     /// bounding box `[-rx-, rx+] × [-ry-, ry+] × [-rz-, rz+]`.

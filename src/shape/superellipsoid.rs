@@ -80,12 +80,32 @@ pub(crate) struct Octants {
     s2: Real,
     /// `(2-eps1)/(2-eps2)` (Eqs. 23b, 37).
     t: Real,
+    /// `eps1 = eps2 = 1`: ellipsoid octants, whose support has the closed form `R² n / ‖R n‖`.
+    ellipsoidal: bool,
 }
 
-/// `|x|^e` on `x >= 0` (`0^0 = 1`, `0^e = 0` for `e > 0`, `+inf` for `e < 0`).
+/// `|x|^e` on `x >= 0` (`0^0 = 1`, `0^e = 0` for `e > 0`, `+inf` for `e < 0`), with the common
+/// exponents of round shapes (`eps = 1`: exponents 1 and 2; 0.5, 1.5) without `powf`.
 #[inline]
 fn pw(x: Real, e: Real) -> Real {
-    x.powf(e)
+    if e == 1.0 {
+        x
+    } else if e == 2.0 {
+        x * x
+    } else if e == 0.5 {
+        x.sqrt()
+    } else if e == 1.5 {
+        x * x.sqrt()
+    } else {
+        x.powf(e)
+    }
+}
+
+/// `sqrt(a² + b²)` for `a, b` in `[0, 1]` with `max(a, b)` not tiny (no overflow possible; an
+/// underflow to 0 only when both are below 1e-154).
+#[inline]
+fn norm2d(a: Real, b: Real) -> Real {
+    (a * a + b * b).sqrt()
 }
 
 /// `(sin θ, cos θ)` with the argument reduced to the nearest multiple of π/2 first, so that the
@@ -142,6 +162,7 @@ impl Octants {
             s1: 1.0 / (2.0 - eps1),
             s2: 1.0 / (2.0 - eps2),
             t: (2.0 - eps1) / (2.0 - eps2),
+            ellipsoidal: eps1 == 1.0 && eps2 == 1.0,
         }
     }
 
@@ -186,7 +207,7 @@ impl Octants {
         let m = m / mmax; // the point depends on the direction only: scale out for range safety
         let a = pw(m.x, self.s1);
         let b = pw(m.y, self.s1);
-        let h = a.hypot(b);
+        let h = norm2d(a, b);
         let big_a = pw(h, self.t);
         let big_b = pw(m.z, self.s2);
         Some((r, [a, b, big_a, big_b]))
@@ -209,13 +230,33 @@ impl Octants {
     /// convex shape (closed form of Eq. 37 with `α1 = cos²θ`, `α2 = cos²φ`). Eq. (37b) as printed
     /// has the factor `(1-α2)^(eps2/2)`; by Eq. (22) the y coordinate carries `cos φ` like x, i.e.
     /// `α2^(eps2/2)`, which is what is used (and what the brute-force tests confirm).
+    #[inline]
     pub(crate) fn support(&self, plus: &Vec3, minus: &Vec3, n: &Vec3) -> Vec3 {
-        let Some((r, [a, b, big_a, big_b])) = self.scaled(plus, minus, n) else {
+        let r = Self::radii_at(plus, minus, n);
+        if self.ellipsoidal {
+            // Eq. (37) at eps = 1: x = R² n / ‖R n‖ (R = diag of the octant's half-lengths).
+            let rn = r.component_mul(n);
+            let big = rn.amax();
+            if !(big > 0.0 && big.is_finite()) {
+                return Vec3::zeros();
+            }
+            let rn = rn * (1.0 / big); // scale out for range safety
+            return r.component_mul(&rn) / rn.norm();
+        }
+        let m = Vec3::new((r.x * n.x).abs(), (r.y * n.y).abs(), (r.z * n.z).abs());
+        let mmax = m.x.max(m.y).max(m.z);
+        if !(mmax > 0.0 && mmax.is_finite()) {
             return Vec3::zeros();
-        };
-        let h = a.hypot(b);
+        }
+        let m = m * (1.0 / mmax); // the point depends on the direction only: scale out for range safety
+        let a = pw(m.x, self.s1);
+        let b = pw(m.y, self.s1);
+        let h = norm2d(a, b);
         let (c, s) = if h > 0.0 { (a / h, b / h) } else { (1.0, 0.0) };
-        let hh = big_a.hypot(big_b);
+        let big_a = pw(h, self.t);
+        let big_b = pw(m.z, self.s2);
+        // One of m's components is 1, so big_a >= 1 or big_b = 1: hh >= 1.
+        let hh = norm2d(big_a, big_b);
         let (cc, ss) = (big_a / hh, big_b / hh);
         let cce = pw(cc, self.eps2);
         Vec3::new(
@@ -489,6 +530,10 @@ pub struct Superellipsoid {
     r: Vec3,
     oct: Octants,
     mass: MassProperties,
+    /// Radius of the sphere of equal volume (cached).
+    req: Real,
+    /// Radius of the enclosing sphere about the mass centre (cached).
+    bound: Real,
     /// Display colour.
     pub color: [Real; 3],
 }
@@ -519,7 +564,10 @@ impl Superellipsoid {
         check_eps("eps2", eps2)?;
         let r = Vec3::new(rx, ry, rz);
         let mass = MassProperties::from_octants(&r, &r, eps1, eps2);
-        Ok(Superellipsoid { r, oct: Octants::new(eps1, eps2), mass, color: [0.8, 0.8, 0.8] })
+        let mut sh = Superellipsoid { r, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
+        sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
+        sh.bound = sh.bounding_radius(&sh.mass.centre);
+        Ok(sh)
     }
 
     /// Half-length along x.
@@ -607,7 +655,11 @@ impl Superellipsoid {
     }
     /// Radius of the sphere of equal volume.
     pub fn equivalent_radius(&self) -> Real {
-        (3.0 * self.mass.volume / (4.0 * PI)).cbrt()
+        self.req
+    }
+    /// Radius of the sphere about the mass centre enclosing the shape.
+    pub fn bounding_radius_about_mass_centre(&self) -> Real {
+        self.bound
     }
     /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
     /// box `[-rx, rx] × [-ry, ry] × [-rz, rz]` (a tight bound for blocky shapes).
