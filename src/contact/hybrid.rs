@@ -15,7 +15,7 @@
 //! stay apart for any overlap below half the smaller particle's smallest half-length.
 
 use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};
-use crate::contact::pcn::{pcn, Outcome, PcnOutput, PcnSettings};
+use crate::contact::pcn::{pcn, tangents, Outcome, PcnOutput, PcnSettings};
 use crate::contact::support::Placed;
 use crate::math::{Real, Vec3};
 use serde::{Deserialize, Serialize};
@@ -112,24 +112,172 @@ pub fn eroded_gjk(a: &Placed, b: &Placed, c0: &Vec3) -> PcnOutput {
     }
 }
 
-/// Run the chosen algorithm from the normal guess `c0`.
-pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm) -> (PcnOutput, bool) {
+/// Overlap `(pA − pB)·c` of the two shapes along the unit normal `c`: an upper bound of the
+/// penetration depth for every `c`, equal to it at the minimising normal (Eq. 36).
+#[inline]
+fn eval(a: &Placed, b: &Placed, c: Vec3, outcome: Outcome) -> PcnOutput {
+    PcnOutput { c, pa: a.support(&c), pb: b.support(&-c), outcome, iterations: 0, support_calls: 2 }
+}
+
+/// Tolerance on the overlap below which two normals count as equally good.
+#[inline]
+fn f_tol(a: &Placed, b: &Placed) -> Real {
+    1e-12 * (a.bound + b.bound)
+}
+
+/// Probe step of [`probe`] [rad].
+const PROBE_STEP: Real = 1e-5;
+
+/// Is `x` a local minimum of the overlap (to the probe resolution)? Evaluates the overlap at
+/// four normals tilted by [`PROBE_STEP`] and returns the best of them if it is lower (a direction
+/// of descent), `None` when none is: `x` is then a minimum, possibly at a kink of the overlap
+/// function (flat faces, pointy tips), where `d` is not parallel to `c` and the angle test of
+/// Algorithm 1 can never pass.
+fn probe(a: &Placed, b: &Placed, x: &PcnOutput, calls: &mut u32) -> Option<PcnOutput> {
+    let (t1, t2) = tangents(&x.c);
+    let f0 = x.depth();
+    let tol = f_tol(a, b);
+    let mut best: Option<PcnOutput> = None;
+    for (u, v) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+        let c = (x.c + t1 * (u * PROBE_STEP) + t2 * (v * PROBE_STEP)).normalize();
+        let e = eval(a, b, c, Outcome::Touching);
+        *calls += 2;
+        let f = e.depth();
+        if f < f0 - tol && best.as_ref().is_none_or(|b| f < b.depth()) {
+            best = Some(e);
+        }
+    }
+    best
+}
+
+/// Direct minimisation of the overlap over the normal by the Nelder–Mead simplex method (the
+/// derivative-free method of Section 4.3, ref. [35]) in a chart around `start.c`: robust where the
+/// overlap is not smooth. Ends when the simplex has shrunk below 1e-9 rad and its values agree to
+/// the overlap tolerance, after 200 evaluations, or as soon as a negative overlap proves the
+/// shapes apart.
+fn nelder_mead(a: &Placed, b: &Placed, start: &PcnOutput, step: Real, calls: &mut u32, iters: &mut u32) -> PcnOutput {
+    let c0 = start.c;
+    let (t1, t2) = tangents(&c0);
+    let tol = f_tol(a, b);
+    let at = |u: Real, v: Real, calls: &mut u32| -> (PcnOutput, Real) {
+        *calls += 2;
+        let e = eval(a, b, (c0 + t1 * u + t2 * v).normalize(), Outcome::Touching);
+        let f = e.depth();
+        (e, f)
+    };
+    let mut pts: [([Real; 2], PcnOutput, Real); 3] = [
+        ([0.0, 0.0], *start, start.depth()),
+        ([step, 0.0], at(step, 0.0, calls).0, 0.0),
+        ([0.0, step], at(0.0, step, calls).0, 0.0),
+    ];
+    for p in pts.iter_mut().skip(1) {
+        p.2 = p.1.depth();
+    }
+    for _ in 0..100 {
+        *iters += 1;
+        pts.sort_by(|x, y| x.2.total_cmp(&y.2));
+        if pts[0].2 <= 0.0 {
+            return PcnOutput { outcome: Outcome::Separated, ..pts[0].1 };
+        }
+        let size = (0..3)
+            .map(|i| {
+                let (p, q) = (pts[i].0, pts[(i + 1) % 3].0);
+                (p[0] - q[0]).hypot(p[1] - q[1])
+            })
+            .fold(0.0, Real::max);
+        if size < 1e-9 && pts[2].2 - pts[0].2 <= tol || *calls > 400 {
+            break;
+        }
+        let cen = [(pts[0].0[0] + pts[1].0[0]) * 0.5, (pts[0].0[1] + pts[1].0[1]) * 0.5];
+        let w = pts[2].0;
+        let lerp = |k: Real| [cen[0] + k * (w[0] - cen[0]), cen[1] + k * (w[1] - cen[1])];
+        let xr = lerp(-1.0);
+        let (er, fr) = at(xr[0], xr[1], calls);
+        if fr < pts[0].2 {
+            let xe = lerp(-2.0);
+            let (ee, fe) = at(xe[0], xe[1], calls);
+            pts[2] = if fe < fr { (xe, ee, fe) } else { (xr, er, fr) };
+        } else if fr < pts[1].2 {
+            pts[2] = (xr, er, fr);
+        } else {
+            let xc = if fr < pts[2].2 { lerp(-0.5) } else { lerp(0.5) };
+            let (ec, fc) = at(xc[0], xc[1], calls);
+            if fc < pts[2].2.min(fr) {
+                pts[2] = (xc, ec, fc);
+            } else {
+                // Shrink towards the best vertex.
+                for i in 1..3 {
+                    let x = [(pts[i].0[0] + pts[0].0[0]) * 0.5, (pts[i].0[1] + pts[0].0[1]) * 0.5];
+                    let (e, f) = at(x[0], x[1], calls);
+                    pts[i] = (x, e, f);
+                }
+            }
+        }
+    }
+    pts.sort_by(|x, y| x.2.total_cmp(&y.2));
+    PcnOutput { outcome: Outcome::Touching, ..pts[0].1 }
+}
+
+/// Make sure a touching estimate is a local minimum of the overlap: accept it when `d` is along
+/// `c` (Algorithm 1's criterion) or when no probe lowers the overlap; otherwise minimise the
+/// overlap directly ([`nelder_mead`]) from the best probe.
+fn settle(a: &Placed, b: &Placed, x: PcnOutput) -> PcnOutput {
+    if x.outcome == Outcome::Separated {
+        return x;
+    }
+    let mut calls = x.support_calls;
+    let mut iters = x.iterations;
+    let done = |y: PcnOutput, calls: u32, iters: u32| PcnOutput { support_calls: calls, iterations: iters, ..y };
+    let d = x.pb - x.pa;
+    let dn = d.norm();
+    if -d.dot(&x.c) >= dn * PcnSettings::default().angle_tol.cos() {
+        return done(PcnOutput { outcome: Outcome::Touching, ..x }, calls, iters);
+    }
+    match probe(a, b, &x, &mut calls) {
+        None => done(PcnOutput { outcome: Outcome::Touching, ..x }, calls, iters),
+        Some(better) => {
+            let step = (x.c - better.c).norm().max(1e-3);
+            let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters);
+            done(y, calls, iters)
+        }
+    }
+}
+
+/// Run the chosen algorithm from the normal guess `c0`; `warm` says that `c0` is the converged
+/// normal of the previous step. Returns the result and whether GJK ran.
+pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm: bool) -> (PcnOutput, bool) {
     match algo {
         Algorithm::Pcn => (pcn(a, b, c0, &PcnSettings::default()), false),
-        Algorithm::Gjk => (eroded_gjk(a, b, c0), true),
+        Algorithm::Gjk => (settle(a, b, eroded_gjk(a, b, c0)), true),
         Algorithm::Hybrid => {
             let set = PcnSettings { max_iterations: HYBRID_SWITCH, ..PcnSettings::default() };
+            if warm {
+                // A contact that was at a kink minimum stays there: accept it if still minimal.
+                let x = eval(a, b, *c0, Outcome::Touching);
+                let d = x.pb - x.pa;
+                if d.dot(c0) > 0.0 {
+                    return (PcnOutput { outcome: Outcome::Separated, ..x }, false);
+                }
+                if -d.dot(c0) < d.norm() * set.angle_tol.cos() {
+                    let mut calls = 2;
+                    if probe(a, b, &x, &mut calls).is_none() {
+                        return (PcnOutput { support_calls: calls, ..x }, false);
+                    }
+                }
+            }
             let p = pcn(a, b, c0, &set);
             if p.outcome != Outcome::Slow {
                 return (p, false);
             }
             let g = eroded_gjk(a, b, &p.c);
-            let out = PcnOutput {
+            // Every normal's overlap bounds the depth from above: continue from the better one.
+            let best = if g.outcome == Outcome::Separated || g.depth() < p.depth() { g } else { p };
+            let best = PcnOutput {
                 iterations: p.iterations + g.iterations,
                 support_calls: p.support_calls + g.support_calls,
-                ..g
+                ..best
             };
-            (out, true)
+            (settle(a, b, best), true)
         }
     }
 }

@@ -143,7 +143,9 @@ pub fn pcn(a: &Placed, b: &Placed, c0: &Vec3, set: &PcnSettings) -> PcnOutput {
         let (h11, h12, h22) = (j1.dot(&j1), j1.dot(&j2), j2.dot(&j2));
         let (g1, g2) = (j1.dot(&cur.d), j2.dot(&cur.d));
         if g1.abs().max(g2.abs()) <= 1e-15 * dn * (h11.max(h22)).sqrt() {
-            return finish(&cur, Outcome::Touching, it, calls);
+            // No gradient of ‖d‖ although d is not along c: the support points do not move with
+            // the normal (pointy tips, crests): the LM model is useless here.
+            return finish(&cur, Outcome::Slow, it, calls);
         }
         if it == 1 {
             mu = set.tau * h11.max(h22);

@@ -12,6 +12,7 @@ use crate::shape::Wall;
 /// Contact of two placed smooth shapes (A is body 1). `warm` is the normal of the previous step
 /// (Algorithm 1's cached angles); without it the search starts from the line of mass centres.
 pub fn smooth_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>, algo: Algorithm) -> (Option<Touch<D3>>, QueryStats) {
+    let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
     let c0 = match warm {
         Some(n) if n.norm_squared() > 0.5 => *n,
         _ => {
@@ -24,7 +25,7 @@ pub fn smooth_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>, algo: Algorithm)
             }
         }
     };
-    let (out, used_gjk) = hybrid::run(a, b, &c0, algo);
+    let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm);
     let stats = QueryStats {
         iterations: out.iterations,
         support_calls: out.support_calls,
