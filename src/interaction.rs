@@ -17,6 +17,9 @@ pub struct ContactGeom<D: Dim> {
     pub contact_point: D::V,
     /// Tangential relative displacement of this step (body 2 relative to body 1).
     pub shear_inc: D::V,
+    /// The normal is at a kink minimum of the overlap (iterative narrow phase; warm-start hint).
+    #[serde(default)]
+    pub kink: bool,
 }
 
 impl<D: Dim> ContactGeom<D> {

@@ -33,8 +33,9 @@ pub mod prelude {
     pub use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
     pub use crate::error::SimError;
     pub use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
-    pub use crate::material::{FrictMat, Material, RolFrictMat};
+    pub use crate::contact::Algorithm;
+    pub use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
     pub use crate::math::{Dim, Linear, Quat, Real, Vec2, Vec3, D2, D3};
     pub use crate::scene::Scene;
-    pub use crate::shape::{Shape2, Shape3, ShapeKind, Sphere, Wall};
+    pub use crate::shape::{PolySuperellipsoid, Shape2, Shape3, ShapeKind, Sphere, Superellipsoid, Wall};
 }

@@ -2,7 +2,7 @@
 
 use crate::body::{Body, State};
 use crate::error::{check_finite, SimError};
-use crate::math::{Dim, Linear, Real, D2, D3};
+use crate::math::{Dim, Linear, Quat, Real, Vec3, D2, D3};
 use crate::scene::Scene;
 use crate::shape::{Shape2, Shape3, Sphere, Wall};
 
@@ -35,6 +35,38 @@ pub fn disk(scene: &Scene<D2>, center: [Real; 2], radius: Real, z_dim: Real, mat
     let state =
         State { pos: <D2 as Dim>::V::from_slice(&center), mass: m, inertia: s.disk_inertia(m), ..Default::default() };
     Ok(Body::new(Shape2::Disk(s), mat, state))
+}
+
+/// A dynamic superellipsoid or poly-superellipsoid body of material `mat`: the state sits at the
+/// mass centre `pos` with the principal axes of inertia; the shape's geometric frame (Eqs. 6–8)
+/// has orientation `shape_ori`. Mass = density × volume, inertia = density × principal moments ×
+/// `inertia_scale`; integrated with the aspherical rotation.
+pub fn superquadric(
+    scene: &Scene<D3>,
+    shape: Shape3,
+    pos: Vec3,
+    shape_ori: Quat,
+    mat: usize,
+    inertia_scale: Real,
+) -> Result<Body<D3>, SimError> {
+    let mp = *shape
+        .mass_properties()
+        .ok_or_else(|| SimError::Invalid("superquadric() needs a superellipsoid or poly-superellipsoid".into()))?;
+    crate::error::check_positive("inertiaScale", inertia_scale)?;
+    for (i, c) in pos.iter().enumerate() {
+        check_finite(["pos[0]", "pos[1]", "pos[2]"][i], *c)?;
+    }
+    let rho = material_density(scene.materials.get(mat).map(|m| m.density()), mat)?;
+    let state = State {
+        pos,
+        ori: shape_ori * mp.rotation,
+        mass: rho * mp.volume,
+        inertia: mp.principal_moments * (rho * inertia_scale),
+        ..Default::default()
+    };
+    let mut b = Body::new(shape, mat, state);
+    b.aspherical = true;
+    Ok(b)
 }
 
 fn material_density(d: Option<Real>, mat: usize) -> Result<Real, SimError> {

@@ -234,24 +234,26 @@ fn settle(a: &Placed, b: &Placed, x: PcnOutput) -> PcnOutput {
         return done(PcnOutput { outcome: Outcome::Touching, ..x }, calls, iters);
     }
     match probe(a, b, &x, &mut calls) {
-        None => done(PcnOutput { outcome: Outcome::Touching, ..x }, calls, iters),
+        None => done(PcnOutput { outcome: Outcome::Kink, ..x }, calls, iters),
         Some(better) => {
             let step = (x.c - better.c).norm().max(1e-3);
             let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters);
-            done(y, calls, iters)
+            let kink = if y.outcome == Outcome::Separated { Outcome::Separated } else { Outcome::Kink };
+            done(PcnOutput { outcome: kink, ..y }, calls, iters)
         }
     }
 }
 
-/// Run the chosen algorithm from the normal guess `c0`; `warm` says that `c0` is the converged
-/// normal of the previous step. Returns the result and whether GJK ran.
-pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm: bool) -> (PcnOutput, bool) {
+/// Run the chosen algorithm from the normal guess `c0`; `warm_kink` says that `c0` is the normal
+/// of the previous step, found at a kink minimum ([`Outcome::Kink`]), where the hybrid first
+/// checks whether it still is one. Returns the result and whether GJK ran.
+pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) -> (PcnOutput, bool) {
     match algo {
         Algorithm::Pcn => (pcn(a, b, c0, &PcnSettings::default()), false),
         Algorithm::Gjk => (settle(a, b, eroded_gjk(a, b, c0)), true),
         Algorithm::Hybrid => {
             let set = PcnSettings { max_iterations: HYBRID_SWITCH, ..PcnSettings::default() };
-            if warm {
+            if warm_kink {
                 // A contact that was at a kink minimum stays there: accept it if still minimal.
                 let x = eval(a, b, *c0, Outcome::Touching);
                 let d = x.pb - x.pa;
@@ -261,7 +263,7 @@ pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm: bool) -> (P
                 if -d.dot(c0) < d.norm() * set.angle_tol.cos() {
                     let mut calls = 2;
                     if probe(a, b, &x, &mut calls).is_none() {
-                        return (PcnOutput { support_calls: calls, ..x }, false);
+                        return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
                     }
                 }
             }

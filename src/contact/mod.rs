@@ -55,6 +55,9 @@ pub struct QueryStats {
     pub used_gjk: bool,
     /// Whether the search converged (false: the best estimate was used).
     pub converged: bool,
+    /// Whether the normal was accepted at a kink minimum of the overlap (see
+    /// [`pcn::Outcome::Kink`]); the next step's warm start checks it first.
+    pub kink: bool,
 }
 
 /// What a query knows besides the two shapes.
@@ -62,6 +65,8 @@ pub struct QueryStats {
 pub struct PairQuery<'a, D: Dim> {
     /// Normal of the previous step (warm start), if the pair was touching.
     pub warm: Option<&'a D::V>,
+    /// The previous normal was a kink minimum ([`QueryStats::kink`]).
+    pub warm_kink: bool,
     /// Algorithm for the iterative pairs.
     pub algo: Algorithm,
 }
@@ -127,7 +132,7 @@ impl NarrowPhase<D3> for Shape3 {
             },
             _ => match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                 (Some(pa), Some(pb)) => {
-                    let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.algo);
+                    let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo);
                     (t, Some(s))
                 }
                 _ => (None, None),
@@ -185,7 +190,7 @@ pub fn query(
         // The functors take walls first: swap, then express the result from a to b again.
         let w = warm.map(|n| -n);
         let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
-        let (t, s) = Shape3::collide(b, &sb, &pb, a, &sa, &pa, &PairQuery { warm: w.as_ref(), algo });
+        let (t, s) = Shape3::collide(b, &sb, &pb, a, &sa, &pa, &PairQuery { warm: w.as_ref(), warm_kink: false, algo });
         let t = t.map(|t| Touch {
             normal: -t.normal,
             point1: t.point2,
@@ -196,6 +201,6 @@ pub fn query(
         return (t, s.unwrap_or_default());
     }
     let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
-    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, algo });
+    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, warm_kink: false, algo });
     (t, s.unwrap_or_default())
 }

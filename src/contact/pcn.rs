@@ -45,6 +45,9 @@ pub enum Outcome {
     Separated,
     /// Converged to the common normal.
     Touching,
+    /// Touching, at a minimum of the overlap where it is not smooth (flat faces, pointy tips):
+    /// `d` is not along `c`, but no nearby normal gives a smaller overlap.
+    Kink,
     /// Not converged within the iteration limit, or the step stalled (the flat face-to-face case
     /// of Fig. 18): `c` is the best estimate so far.
     Slow,

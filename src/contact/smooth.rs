@@ -11,7 +11,13 @@ use crate::shape::Wall;
 
 /// Contact of two placed smooth shapes (A is body 1). `warm` is the normal of the previous step
 /// (Algorithm 1's cached angles); without it the search starts from the line of mass centres.
-pub fn smooth_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>, algo: Algorithm) -> (Option<Touch<D3>>, QueryStats) {
+pub fn smooth_pair(
+    a: &Placed,
+    b: &Placed,
+    warm: Option<&Vec3>,
+    warm_kink: bool,
+    algo: Algorithm,
+) -> (Option<Touch<D3>>, QueryStats) {
     let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
     let c0 = match warm {
         Some(n) if n.norm_squared() > 0.5 => *n,
@@ -25,12 +31,13 @@ pub fn smooth_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>, algo: Algorithm)
             }
         }
     };
-    let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm);
+    let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink);
     let stats = QueryStats {
         iterations: out.iterations,
         support_calls: out.support_calls,
         used_gjk,
         converged: out.outcome != Outcome::Slow,
+        kink: out.outcome == Outcome::Kink,
     };
     let depth = out.depth();
     if out.outcome == Outcome::Separated || !(depth > 0.0) || !out.c.is_finite() || !depth.is_finite() {

@@ -288,7 +288,11 @@ fn update_interaction<D: Dim>(
 ) -> Option<ContactForce<D>> {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
     let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
-    let q = PairQuery { warm: i.contact.as_ref().map(|c| &c.geom.normal), algo: lp.algos[k1.index()][k2.index()] };
+    let q = PairQuery {
+        warm: i.contact.as_ref().map(|c| &c.geom.normal),
+        warm_kink: i.contact.as_ref().is_some_and(|c| c.geom.kink),
+        algo: lp.algos[k1.index()][k2.index()],
+    };
     let def = Pose::default();
     let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
     let (t, st) = <D::Shape as NarrowPhase<D>>::collide(
@@ -314,7 +318,13 @@ fn update_interaction<D: Dim>(
     let rel = v2 - v1;
     let n = t.normal;
     let vt = rel - n * rel.dot(&n);
-    let geom = ContactGeom { normal: n, depth: t.depth, contact_point: c, shear_inc: vt * dt };
+    let geom = ContactGeom {
+        normal: n,
+        depth: t.depth,
+        contact_point: c,
+        shear_inc: vt * dt,
+        kink: st.is_some_and(|s| s.kink),
+    };
     let prev_normal = i.contact.as_ref().map(|c| c.geom.normal).unwrap_or(n);
     let kin = ContactKinematics {
         rel_vel: rel,
