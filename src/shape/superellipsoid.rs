@@ -101,6 +101,12 @@ fn pw(x: Real, e: Real) -> Real {
     }
 }
 
+/// Exponents [`pw`] evaluates without `powf`.
+#[inline]
+fn fast_exp(e: Real) -> bool {
+    e == 1.0 || e == 2.0 || e == 0.5 || e == 1.5
+}
+
 /// `sqrt(a² + b²)` for `a, b` in `[0, 1]` with `max(a, b)` not tiny (no overflow possible; an
 /// underflow to 0 only when both are below 1e-154).
 #[inline]
@@ -249,21 +255,52 @@ impl Octants {
             return Vec3::zeros();
         }
         let m = m * (1.0 / mmax); // the point depends on the direction only: scale out for range safety
-        let a = pw(m.x, self.s1);
-        let b = pw(m.y, self.s1);
+        // The powers of Eq. (37), by `exp(e ln x)` with shared logarithms where the exponent has
+        // no fast form (three logarithms and five exponentials instead of five `powf` at
+        // eps = (0.4, 1.5)); `ln 0 = -inf` gives the exact zeros.
+        let (s1, t, s2, e1, e2) = (self.s1, self.t, self.s2, self.eps1, self.eps2);
+        let (a, b, la, lb) = if fast_exp(s1) {
+            (pw(m.x, s1), pw(m.y, s1), Real::NAN, Real::NAN)
+        } else {
+            let (la, lb) = (s1 * m.x.ln(), s1 * m.y.ln());
+            (la.exp(), lb.exp(), la, lb)
+        };
         let h = norm2d(a, b);
-        let (c, s) = if h > 0.0 { (a / h, b / h) } else { (1.0, 0.0) };
-        let big_a = pw(h, self.t);
-        let big_b = pw(m.z, self.s2);
+        let lh = if h > 0.0 && !(fast_exp(e1) && fast_exp(t)) { h.ln() } else { Real::NAN };
+        let (ce, se) = if !(h > 0.0) {
+            (1.0, 0.0)
+        } else if fast_exp(e1) {
+            (pw(a / h, e1), pw(b / h, e1))
+        } else {
+            let la = if la.is_nan() { a.ln() } else { la };
+            let lb = if lb.is_nan() { b.ln() } else { lb };
+            ((e1 * (la - lh)).exp(), (e1 * (lb - lh)).exp())
+        };
+        let (big_a, lba) = if !(h > 0.0) {
+            (0.0, Real::NEG_INFINITY)
+        } else if fast_exp(t) {
+            (pw(h, t), Real::NAN)
+        } else {
+            let l = t * lh;
+            (l.exp(), l)
+        };
+        let (big_b, lbb) = if fast_exp(s2) {
+            (pw(m.z, s2), Real::NAN)
+        } else {
+            let l = s2 * m.z.ln();
+            (l.exp(), l)
+        };
         // One of m's components is 1, so big_a >= 1 or big_b = 1: hh >= 1.
         let hh = norm2d(big_a, big_b);
-        let (cc, ss) = (big_a / hh, big_b / hh);
-        let cce = pw(cc, self.eps2);
-        Vec3::new(
-            sgn(n.x) * r.x * pw(c, self.eps1) * cce,
-            sgn(n.y) * r.y * pw(s, self.eps1) * cce,
-            sgn(n.z) * r.z * pw(ss, self.eps2),
-        )
+        let (cce, sse) = if fast_exp(e2) {
+            (pw(big_a / hh, e2), pw(big_b / hh, e2))
+        } else {
+            let lhh = hh.ln();
+            let lba = if lba.is_nan() { big_a.ln() } else { lba };
+            let lbb = if lbb.is_nan() { big_b.ln() } else { lbb };
+            ((e2 * (lba - lhh)).exp(), (e2 * (lbb - lhh)).exp())
+        };
+        Vec3::new(sgn(n.x) * r.x * ce * cce, sgn(n.y) * r.y * se * cce, sgn(n.z) * r.z * sse)
     }
 
     /// Gradient of `G(u,v,w) = R(u,v)^q + w^q` (the function of Eq. 6 in octant-normalised
