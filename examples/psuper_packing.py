@@ -3,7 +3,8 @@
 #   sudodem -x examples/psuper_packing.py [outdir] [steps]
 # Shapes as the paper draws them (Eq. 9): eps1, eps2 in [0.4, 1.6]; principal lengths lx = 0.1 m,
 # ly, lz in [0.02, 0.1] m; eccentricities ex, ey, ez in [0.2, 0.8] (r+ = l e, r- = l (1 - e)).
-# rho = 2650, kn = 1e5 N/m, ks = 7e4 N/m, mu = 0.1. Writes <outdir>/energy.csv (kinetic,
+# rho = 2650, kn = 1e5 N/m, ks = 7e4 N/m, mu = 0.1; energy is dissipated in the contacts only
+# (viscous ratios betan = betas = 0.5, no local damping, so free fall keeps the total energy). Writes <outdir>/energy.csv (kinetic,
 # potential and total energy against steps, as Fig. 21), <outdir>/energy.png (if matplotlib is
 # installed), <outdir>/packing.txt (SudoDEM's 15-column outputParticles format) and
 # <outdir>/summary.json (packing fraction, contacts, narrow-phase statistics).
@@ -17,7 +18,8 @@ rng = random.Random(7)
 sudodem._superquadrics_utils.setSeed(7)
 g = 9.81
 
-mat = PolySuperellipsoidMat(label="grains", Kn=1e5, Ks=7e4, frictionAngle=math.atan(0.1), density=2650)
+mat = PolySuperellipsoidMat(label="grains", Kn=1e5, Ks=7e4, frictionAngle=math.atan(0.1), density=2650,
+                            betan=0.5, betas=0.5)
 O.materials.append(mat)
 # The box: floor z = 0, sides x, y = 0 and 1 (4 m tall: open top).
 O.bodies.append([utils.wall(0, axis=2, sense=1, material=mat),
@@ -53,7 +55,7 @@ O.engines = [
                      Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom()],
                     [Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys()],
                     [PolySuperellipsoidLaw()]),
-    NewtonIntegrator(damping=0.3, gravity=(0, 0, -g), isSuperquadrics=2, label="newton"),
+    NewtonIntegrator(damping=0.0, gravity=(0, 0, -g), isSuperquadrics=2, label="newton"),
     PyRunner(command="record()", iterPeriod=500, label="recorder"),
 ]
 O.dt = 5e-5
@@ -69,16 +71,18 @@ with open(os.path.join(out, "packing.txt"), "w") as f:
         c = s.getCentroid()
         f.write(" ".join("%.9g" % x for x in list(s.rxyz) + [s.eps1, s.eps2] + list(c) + [q[0], q[1], q[2], q[3]]) + "\n")
 
-# Packing fraction of the slab between 20 % and 70 % of the bed height (mass centres in the slab).
-zs = sorted(b.state.pos[2] for b in grains)
-top = zs[int(0.95 * len(zs))]
-lo, hi = 0.2 * top, 0.7 * top
-vol = sum(b.shape.getVolume() for b in grains if lo <= b.state.pos[2] < hi)
-phi = vol / (1.0 * 1.0 * (hi - lo))
+# Packing fraction by voxel sampling (utils.voxelPorosity) of the whole box up to the bed height
+# (95th percentile of the particles' highest points), and of its lower half.
+tops = sorted(b.shape.support((0, 0, 1))[2] for b in grains)
+top = tops[int(0.95 * len(tops))]
+phi = 1 - utils.voxelPorosity(250, (0, 0, 0), (1, 1, top))
+phi_lower = 1 - utils.voxelPorosity(250, (0, 0, 0), (1, 1, 0.5 * top))
+mean_volume = sum(b.shape.getVolume() for b in grains) / len(grains)
 st = sudodem.contactStats()
 summary = dict(n=len(grains), steps=O.iter, time=O.time, kinetic_energy=utils.kineticEnergy(),
                initial_total_energy=rows[0][3], final_total_energy=rows[-1][3],
                contacts=O.interactions.countReal(), bed_height_95pct=top, packing_fraction=phi,
+               packing_fraction_lower_half=phi_lower, mean_particle_volume=mean_volume,
                narrow_phase_last_run=dict((k, v) for k, v in st.items() if k != "histogram"))
 with open(os.path.join(out, "summary.json"), "w") as f:
     json.dump(summary, f, indent=1)

@@ -97,3 +97,66 @@ pub fn wall2(position: Real, axis: usize, sense: i32, mat: usize) -> Result<Body
     b.dynamic = false;
     Ok(b)
 }
+
+/// Porosity of the box `[lo, hi]` by voxel sampling (SudoDEM's `utils.voxelPorosity`): the
+/// fraction of voxel centres inside no particle, with `resolution` voxels along the box's longest
+/// side. Spheres, superellipsoids and poly-superellipsoids count (inside–outside function of
+/// Eqs. 6–8 ≤ 1); walls do not.
+pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) -> Result<Real, SimError> {
+    use crate::shape::ShapeSet;
+    if !(1..=2000).contains(&resolution) {
+        return Err(SimError::range("resolution", resolution, "must be in 1..=2000"));
+    }
+    let ext = hi - lo;
+    if !(ext.min() > 0.0 && ext.iter().all(|x| x.is_finite())) {
+        return Err(SimError::Invalid("voxelPorosity: end must exceed start on every axis".into()));
+    }
+    let h = ext.max() / resolution as Real;
+    let n: [usize; 3] = std::array::from_fn(|i| ((ext[i] / h).round() as usize).max(1));
+    let step: [Real; 3] = std::array::from_fn(|i| ext[i] / n[i] as Real);
+    let mut filled = vec![false; n[0] * n[1] * n[2]];
+    for b in scene.bodies.iter().filter(|b| !b.erased) {
+        let inside: Box<dyn Fn(&Vec3) -> bool> = match &b.shape {
+            Shape3::Sphere(s) => {
+                let (c, r2) = (b.state.pos, s.radius * s.radius);
+                Box::new(move |p: &Vec3| (p - c).norm_squared() <= r2)
+            }
+            Shape3::Superellipsoid(s) => {
+                let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
+                Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
+            }
+            Shape3::PolySuperellipsoid(s) => {
+                let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
+                Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
+            }
+            Shape3::Wall(_) => continue,
+        };
+        let bb = b.shape.aabb(&b.state.pos, &b.state.ori);
+        let range = |i: usize| -> (usize, usize) {
+            let a = ((bb.min[i] - lo[i]) / step[i] - 0.5).ceil().max(0.0) as usize;
+            let z = (((bb.max[i] - lo[i]) / step[i] - 0.5).floor() + 1.0).clamp(0.0, n[i] as Real) as usize;
+            (a.min(n[i]), z)
+        };
+        let (rx, ry, rz) = (range(0), range(1), range(2));
+        for k in rz.0..rz.1 {
+            for j in ry.0..ry.1 {
+                for i in rx.0..rx.1 {
+                    let idx = (k * n[1] + j) * n[0] + i;
+                    if filled[idx] {
+                        continue;
+                    }
+                    let p = Vec3::new(
+                        lo.x + (i as Real + 0.5) * step[0],
+                        lo.y + (j as Real + 0.5) * step[1],
+                        lo.z + (k as Real + 0.5) * step[2],
+                    );
+                    if inside(&p) {
+                        filled[idx] = true;
+                    }
+                }
+            }
+        }
+    }
+    let solid = filled.iter().filter(|&&f| f).count();
+    Ok(1.0 - solid as Real / filled.len() as Real)
+}

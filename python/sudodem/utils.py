@@ -5,7 +5,7 @@ from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them 
 from ._common import defaultMaterial, randomColor, resolve_material
 
 __all__ = ["sphere", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
-           "aabbExtrema"]
+           "aabbExtrema", "voxelPorosity"]
 
 
 def _O():
@@ -61,3 +61,9 @@ def aabbExtrema(cutoff=0.0, centers=False):
         lo = np.minimum(lo, p - rr)
         hi = np.maximum(hi, p + rr)
     return Vector3(lo), Vector3(hi)
+
+
+def voxelPorosity(resolution=200, start=(0, 0, 0), end=(1, 1, 1)):
+    """Porosity of the box [start, end] by voxel sampling: the fraction of voxel centres inside no
+    particle (``resolution`` voxels along the longest side; spheres and superquadrics count)."""
+    return _core._voxel_porosity(int(resolution), start, end)

@@ -152,7 +152,7 @@ fn probe(a: &Placed, b: &Placed, x: &PcnOutput, calls: &mut u32) -> Option<PcnOu
 
 /// Direct minimisation of the overlap over the normal by the Nelder–Mead simplex method (the
 /// derivative-free method of Section 4.3, ref. [35]) in a chart around `start.c`: robust where the
-/// overlap is not smooth. Ends when the simplex has shrunk below 1e-9 rad and its values agree to
+/// overlap is not smooth. Ends when the simplex has shrunk below 1e-7 rad and its values agree to
 /// the overlap tolerance, after 200 evaluations, or as soon as a negative overlap proves the
 /// shapes apart.
 fn nelder_mead(a: &Placed, b: &Placed, start: &PcnOutput, step: Real, calls: &mut u32, iters: &mut u32) -> PcnOutput {
@@ -185,7 +185,7 @@ fn nelder_mead(a: &Placed, b: &Placed, start: &PcnOutput, step: Real, calls: &mu
                 (p[0] - q[0]).hypot(p[1] - q[1])
             })
             .fold(0.0, Real::max);
-        if size < 1e-9 && pts[2].2 - pts[0].2 <= tol || *calls > 400 {
+        if size < 1e-7 && pts[2].2 - pts[0].2 <= tol || *calls > 400 {
             break;
         }
         let cen = [(pts[0].0[0] + pts[1].0[0]) * 0.5, (pts[0].0[1] + pts[1].0[1]) * 0.5];
@@ -262,8 +262,17 @@ pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) 
                 }
                 if -d.dot(c0) < d.norm() * set.angle_tol.cos() {
                     let mut calls = 2;
-                    if probe(a, b, &x, &mut calls).is_none() {
-                        return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
+                    match probe(a, b, &x, &mut calls) {
+                        None => return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false),
+                        Some(better) => {
+                            // The kink minimum moved a little: follow it directly (PCN's model
+                            // does not hold there), from a simplex of the size of the motion.
+                            let mut iters = 0;
+                            let step = (x.c - better.c).norm().max(1e-4);
+                            let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters);
+                            let out = if y.outcome == Outcome::Separated { y } else { PcnOutput { outcome: Outcome::Kink, ..y } };
+                            return (PcnOutput { support_calls: calls, iterations: iters, ..out }, false);
+                        }
                     }
                 }
             }

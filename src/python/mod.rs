@@ -80,6 +80,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(superquadrics::_superquadric, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact_stats, m)?)?;
+    m.add_function(wrap_pyfunction!(superquadrics::_voxel_porosity, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -445,3 +445,22 @@ pub fn _contact_stats(py: Python<'_>, dim: usize, reset: bool) -> PyResult<Py<Py
     d.set_item("histogram", st.histogram.clone())?;
     Ok(d.unbind())
 }
+
+/// Porosity of the box `[start, end]` of the 3D scene by voxel sampling (`utils.voxelPorosity`).
+#[pyfunction]
+#[pyo3(signature = (resolution, start, end))]
+pub fn _voxel_porosity(
+    py: Python<'_>,
+    resolution: usize,
+    start: &Bound<'_, PyAny>,
+    end: &Bound<'_, PyAny>,
+) -> PyResult<f64> {
+    let lo = Vec3::from(super::values::extract_arr::<3>(start, "start")?);
+    let hi = Vec3::from(super::values::extract_arr::<3>(end, "end")?);
+    let h = global(3);
+    let mut g = h.lock(py);
+    match &mut *g {
+        AnyScene::D3(s) => crate::utils::voxel_porosity(s, resolution, lo, hi).map_err(sim_err),
+        AnyScene::D2(_) => Err(PyTypeError::new_err("voxelPorosity needs the 3D scene")),
+    }
+}

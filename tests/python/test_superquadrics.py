@@ -269,3 +269,17 @@ def test_superquadrics_law_and_phys_functor_names_run():
     # resting overlap m g / kn (linear law of Eq. 3)
     d = [i.geom.PenetrationDepth for i in O.interactions if i.isReal][0]
     assert d == pytest.approx(b.state.mass * 9.81 / 1e5, rel=1e-6)
+
+
+def test_voxel_porosity_against_volumes():
+    m = SuperquadricsMat(density=1000)
+    O.materials.append(m)
+    O.bodies.append(sphere((0.25, 0.5, 0.5), 0.2, material=m))
+    b = NewPolySuperellipsoid([0.5, 1.3], [0.2, 0.1, 0.15, 0.2, 0.1, 0.12], m, True)
+    b.state.pos = (0.7, 0.5, 0.5)
+    O.bodies.append(b)
+    solid = 4 / 3 * math.pi * 0.2 ** 3 + b.shape.getVolume()
+    phi = 1 - utils.voxelPorosity(200, (0, 0, 0), (1, 1, 1))
+    assert phi == pytest.approx(solid, rel=5e-3)
+    with pytest.raises(ValueError, match="resolution"):
+        utils.voxelPorosity(0, (0, 0, 0), (1, 1, 1))
