@@ -262,17 +262,8 @@ pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) 
                 }
                 if -d.dot(c0) < d.norm() * set.angle_tol.cos() {
                     let mut calls = 2;
-                    match probe(a, b, &x, &mut calls) {
-                        None => return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false),
-                        Some(better) => {
-                            // The kink minimum moved a little: follow it directly (PCN's model
-                            // does not hold there), from a simplex of the size of the motion.
-                            let mut iters = 0;
-                            let step = (x.c - better.c).norm().max(1e-4);
-                            let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters);
-                            let out = if y.outcome == Outcome::Separated { y } else { PcnOutput { outcome: Outcome::Kink, ..y } };
-                            return (PcnOutput { support_calls: calls, iterations: iters, ..out }, false);
-                        }
+                    if probe(a, b, &x, &mut calls).is_none() {
+                        return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
                     }
                 }
             }

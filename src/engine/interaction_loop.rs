@@ -252,14 +252,17 @@ impl InteractionLoop {
         // order whatever the number of threads (bit-identical results).
         let records = &mut scene.forces.records;
         let list = &mut scene.interactions.list;
-        if list.len() < PAR_MIN || rayon::current_num_threads() == 1 {
+        // Chunk size of the parallel loop: iterative narrow phases (support-map shapes) cost
+        // ~100× a sphere pair, so they are split finer for balance.
+        let (min_len, par_min) = if any_pose { (32, 64) } else { (1024, PAR_MIN) };
+        if list.len() < par_min || rayon::current_num_threads() == 1 {
             records.resize_with(1, Vec::new);
             records[0].clear();
             records[0].extend(list.iter_mut().filter_map(step));
         } else {
             use rayon::prelude::*;
             records.clear();
-            records.extend(list.par_iter_mut().with_min_len(1024).filter_map(step).collect_vec_list());
+            records.extend(list.par_iter_mut().with_min_len(min_len).filter_map(step).collect_vec_list());
         }
         self.spheres = spheres;
         self.poses = poses;
