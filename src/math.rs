@@ -200,6 +200,11 @@ pub trait Dim: 'static + Copy + Clone + Debug + Default + Send + Sync + PartialE
     fn rot_to_vec(q: &Self::R) -> Vec<Real>;
     /// Inverse of [`Dim::rot_to_vec`] (normalises the input).
     fn rot_from_vec(v: &[Real]) -> Self::R;
+    /// The rotation's components in a fixed-size array (quaternion `w, x, y, z`; `cos, sin` in 2D).
+    fn rot_to_arr(q: &Self::R) -> [Real; 4];
+    /// `2 sin(θ/2)` for the angle θ of the rotation from `r` (as [`Dim::rot_to_arr`]) to `q`: the
+    /// largest displacement of a point at unit distance from the centre of rotation.
+    fn rot_chord(q: &Self::R, r: &[Real; 4]) -> Real;
     /// Name of the dimension ("2D"/"3D") for messages.
     const NAME: &'static str;
     /// DOF letters in `blockedDOFs` order: translations, then rotations (`xyzXYZ` / `xyZ`).
@@ -330,6 +335,17 @@ impl Dim for D3 {
     fn rot_to_vec(q: &Quat) -> Vec<Real> {
         vec![q.w, q.i, q.j, q.k]
     }
+    #[inline]
+    fn rot_to_arr(q: &Quat) -> [Real; 4] {
+        [q.w, q.i, q.j, q.k]
+    }
+    #[inline]
+    fn rot_chord(q: &Quat, r: &[Real; 4]) -> Real {
+        // Vector part of conj(r) q: w_r v_q - w_q v_r - v_r × v_q; its norm is sin(θ/2).
+        let (wr, vr) = (r[0], Vec3::new(r[1], r[2], r[3]));
+        let vq = Vec3::new(q.i, q.j, q.k);
+        2.0 * (vq * wr - vr * q.w - vr.cross(&vq)).norm()
+    }
     fn rot_from_vec(v: &[Real]) -> Quat {
         Quat::from_quaternion(nalgebra::Quaternion::new(v[0], v[1], v[2], v[3]))
     }
@@ -417,6 +433,14 @@ impl Dim for D2 {
     }
     fn rot_to_vec(q: &UnitComplex<Real>) -> Vec<Real> {
         vec![q.angle()]
+    }
+    #[inline]
+    fn rot_to_arr(q: &UnitComplex<Real>) -> [Real; 4] {
+        [q.re, q.im, 0.0, 0.0]
+    }
+    #[inline]
+    fn rot_chord(q: &UnitComplex<Real>, r: &[Real; 4]) -> Real {
+        (q.re - r[0]).hypot(q.im - r[1])
     }
     fn rot_from_vec(v: &[Real]) -> UnitComplex<Real> {
         UnitComplex::new(v[0])

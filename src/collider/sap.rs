@@ -58,6 +58,18 @@ struct SapState {
     finite: Vec<u32>,
     infinite: Vec<u32>,
     axes: Vec<Vec<SapBound>>,
+    /// Per body at the last box refresh: position, orientation ([`Dim::rot_to_arr`]), the sweep
+    /// added to its tight box and the radius about its position over which rotation moves it
+    /// (0 for balls): while `|Δpos| + radius · chord(Δori) < sweep` the body is inside its box.
+    refs: Vec<BoxRef>,
+}
+
+#[derive(Clone, Debug, Default)]
+struct BoxRef {
+    pos: [Real; 3],
+    ori: [Real; 4],
+    sweep: Real,
+    radius: Real,
 }
 
 impl Default for InsertionSortCollider {
@@ -115,6 +127,14 @@ impl InsertionSortCollider {
                 return false;
             }
             let body = &bodies[b];
+            if let Some(r) = st.refs.get(b) {
+                // Cheap bound on how far any point of the body moved since the refresh.
+                let dp = (0..n).map(|k| (body.state.pos.get(k) - r.pos[k]).powi(2)).sum::<Real>().sqrt();
+                let moved = if r.radius > 0.0 { dp + r.radius * D::rot_chord(&body.state.ori, &r.ori) } else { dp };
+                if moved < r.sweep {
+                    return false;
+                }
+            }
             let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
             (0..n).any(|k| bb.min.get(k) < st.lo[b * n + k] || bb.max.get(k) > st.hi[b * n + k])
         }) || st.infinite.iter().any(|&w| {
@@ -169,6 +189,7 @@ impl InsertionSortCollider {
         let v = self.st.verlet;
         let (ti, vmin) = (self.target_interv, self.min_sweep_dist_factor.clamp(0.0, 1.0) * v);
         let st = &mut self.st;
+        st.refs.resize(bodies.len(), BoxRef::default());
         for (b, body) in bodies.iter().enumerate() {
             if !(st.in_sap[b] || st.is_inf[b]) {
                 continue;
@@ -179,6 +200,16 @@ impl InsertionSortCollider {
                 st.lo[b * n + k] = bb.min.get(k) - sweep;
                 st.hi[b * n + k] = bb.max.get(k) + sweep;
             }
+            let r = &mut st.refs[b];
+            for k in 0..n {
+                r.pos[k] = body.state.pos.get(k);
+            }
+            r.ori = D::rot_to_arr(&body.state.ori);
+            r.sweep = sweep;
+            r.radius = match body.shape.kind() {
+                crate::shape::ShapeKind::Sphere | crate::shape::ShapeKind::Disk => 0.0,
+                _ => body.shape.bounding_radius().unwrap_or(Real::INFINITY),
+            };
         }
     }
 

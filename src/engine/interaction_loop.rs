@@ -254,7 +254,7 @@ impl InteractionLoop {
         let list = &mut scene.interactions.list;
         // Chunk size of the parallel loop: iterative narrow phases (support-map shapes) cost
         // ~100× a sphere pair, so they are split finer for balance.
-        let (min_len, par_min) = if any_pose { (32, 64) } else { (1024, PAR_MIN) };
+        let (min_len, par_min) = if any_pose { (256, 256) } else { (1024, PAR_MIN) };
         if list.len() < par_min || rayon::current_num_threads() == 1 {
             records.resize_with(1, Vec::new);
             records[0].clear();

@@ -283,3 +283,28 @@ def test_voxel_porosity_against_volumes():
     assert phi == pytest.approx(solid, rel=5e-3)
     with pytest.raises(ValueError, match="resolution"):
         utils.voxelPorosity(0, (0, 0, 0), (1, 1, 1))
+
+
+def test_rotation_alone_brings_a_contact():
+    # A needle spinning in place (no translation): only its rotation grows its box towards the
+    # sphere; the collider must notice (its cheap "still inside the box" bound includes rotation).
+    m = SuperquadricsMat(Kn=1e4, Ks=1e4, density=1000)
+    O.materials.append(m)
+    b = NewSuperquadrics2(0.2, 0.02, 0.02, 1.0, 1.0, m)
+    O.bodies.append(b)
+    b.state.angVel = (0, 0, 3.0)
+    b.state.blockedDOFs = "xyzXY"
+    s = sphere((0.0, 0.19, 0.0), 0.02, material=m)
+    s.dynamic = False
+    O.bodies.append(s)
+    O.engines = [ForceResetter(),
+                 InsertionSortCollider([Bo1_Superquadrics_Aabb(), Bo1_Sphere_Aabb()], verletDist=0.005),
+                 InteractionLoop([Ig2_Superquadrics_Superquadrics_SuperquadricsGeom()],
+                                 [Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys()], [SuperquadricsLaw()]),
+                 NewtonIntegrator(damping=0.0)]
+    O.dt = 1e-4
+    touched = False
+    for _ in range(60):
+        O.run(100, True)
+        touched = touched or any(i.isReal for i in O.interactions)
+    assert touched
