@@ -223,7 +223,7 @@ impl InteractionLoop {
         let any_pose = bodies.iter().any(|b| <D::Shape as NarrowPhase<D>>::needs_pose(&b.shape));
         if any_pose {
             poses.resize(bodies.len(), Pose::default());
-            parallel::for_each_mut(&mut poses, 1024, |k, p| {
+            parallel::for_each_mut(&mut poses, 256, |k, p| {
                 let b = &bodies[k];
                 if <D::Shape as NarrowPhase<D>>::needs_pose(&b.shape) {
                     *p = <D::Shape as NarrowPhase<D>>::pose(&b.shape, &b.state);

@@ -51,7 +51,9 @@ impl NewtonIntegrator {
         let quiet = std::mem::take(&mut self.quiet_system_flag);
         let bad = AtomicUsize::new(usize::MAX);
         let forces = &scene.forces.fb;
-        let vmax2 = parallel::for_each_mut_max(&mut scene.bodies, 1024, |b, body| {
+        // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
+        let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
+        let vmax2 = parallel::for_each_mut_max(&mut scene.bodies, threshold, |b, body| {
             let st = &mut body.state;
             if !body.dynamic {
                 st.pos += st.vel * dt;
