@@ -48,11 +48,14 @@ with open(os.path.join(out, "particles.txt"), "w") as f:
     for b in grains:
         s, q, c = b.shape, b.shape.getOri(), b.shape.getCentroid()
         f.write(" ".join("%.9g" % x for x in [s.rx, s.ry, s.rz, s.eps1, s.eps2] + list(c) + [q[0], q[1], q[2], q[3]]) + "\n")
-zs = sorted(b.state.pos[2] for b in grains)
-top = zs[int(0.95 * len(zs))]
-lo, hi = -R + 0.2 * (top + R), -R + 0.7 * (top + R)
-vol = sum(b.shape.getVolume() for b in grains if lo <= b.state.pos[2] < hi)
+# Packing fraction by voxel sampling up to the bed height (95th percentile of the particles'
+# highest points) and in the lower half of the bed.
+tops = sorted(b.shape.support((0, 0, 1))[2] for b in grains)
+top = tops[int(0.95 * len(tops))]
+lo_c, hi_c = (-R, -R, -R), (2 * R * n - R, 2 * R * n - R, top)
+phi = 1 - utils.voxelPorosity(250, lo_c, hi_c)
+phi_lower = 1 - utils.voxelPorosity(250, lo_c, (hi_c[0], hi_c[1], -R + 0.5 * (top + R)))
 summary = dict(n=len(grains), steps=O.iter, kinetic_energy=utils.kineticEnergy(), contacts=O.interactions.countReal(),
-               packing_fraction=vol / ((2 * R * n) ** 2 * (hi - lo)))
+               bed_height_95pct=top, packing_fraction=phi, packing_fraction_lower_half=phi_lower)
 json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=1)
 print(json.dumps(summary))
