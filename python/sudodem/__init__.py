@@ -29,6 +29,11 @@ from ._core import (
 
 __version__ = _core.__version__
 
+#: SudoDEM's names of the geometry and physics records of superquadric contacts: the same views
+#: (``PenetrationDepth``, ``contactAngle``, ``normal``, ``point1``... / ``kn``, ``ks``, ``normalForce``...).
+PolySuperellipsoidGeom = SuperquadricsGeom = ScGeom
+PolySuperellipsoidPhys = SuperquadricsPhys = FrictPhys
+
 #: The 3D simulation.
 O = Omega(3)
 
@@ -79,6 +84,7 @@ __all__ = [
     "Vector3", "Vector2", "Quaternion", "Omega", "Body", "State", "Sphere", "Wall", "Interaction", "ScGeom", "FrictPhys",
     "Material", "FrictMat", "RolFrictMat", "SuperquadricsMat", "PolySuperellipsoidMat",
     "Superquadrics", "PolySuperellipsoid", "ContactGeometry",
+    "PolySuperellipsoidGeom", "SuperquadricsGeom", "PolySuperellipsoidPhys", "SuperquadricsPhys",
     "Bo1_Superquadrics_Aabb", "Bo1_PolySuperellipsoid_Aabb",
     "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom", "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom",
     "Ig2_Wall_Superquadrics_SuperquadricsGeom", "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom",

@@ -236,6 +236,7 @@ def test_mixed_scene_settles_with_stats_and_wall_material():
         assert it.phys.kn == pytest.approx(1e6 if wall else 1e5)
         kinds.add((wall, type(O.bodies[it.id2].shape).__name__))
         g = it.geom
+        assert isinstance(g, sudodem.PolySuperellipsoidGeom) and isinstance(it.phys, sudodem.PolySuperellipsoidPhys)
         assert g.PenetrationDepth > 0 and len(g.contactAngle) == 2
         assert list(g.point1) == pytest.approx(list(np.array(g.contactPoint) + 0.5 * g.PenetrationDepth * np.array(g.normal)), abs=1e-12)
     assert (True, "PolySuperellipsoid") in kinds and (True, "Superquadrics") in kinds
