@@ -31,7 +31,11 @@ fn scene() -> Scene<D3> {
                 let e = [r.random_range(0.2..0.8), r.random_range(0.2..0.8), r.random_range(0.2..0.8)];
                 let sh = PolySuperellipsoid::from_principal(l, e, r.random_range(0.4..1.6), r.random_range(0.4..1.6))
                     .unwrap();
-                let q = Quat::from_euler_angles(r.random_range(0.0..6.3), r.random_range(0.0..6.3), r.random_range(0.0..6.3));
+                let q = Quat::from_euler_angles(
+                    r.random_range(0.0..6.3),
+                    r.random_range(0.0..6.3),
+                    r.random_range(0.0..6.3),
+                );
                 let pos = Vec3::new(0.1 + 0.2 * i as f64, 0.1 + 0.2 * j as f64, 0.1 + 0.2 * k as f64);
                 let b = utils::superquadric(&s, Shape3::PolySuperellipsoid(sh), pos, q, m, 1.0).unwrap();
                 s.add_body(b).unwrap();

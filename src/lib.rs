@@ -30,10 +30,10 @@ pub mod python;
 /// The names most programs need.
 pub mod prelude {
     pub use crate::body::{Body, State};
+    pub use crate::contact::Algorithm;
     pub use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
     pub use crate::error::SimError;
     pub use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
-    pub use crate::contact::Algorithm;
     pub use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
     pub use crate::math::{Dim, Linear, Quat, Real, Vec2, Vec3, D2, D3};
     pub use crate::scene::Scene;

@@ -99,10 +99,18 @@ fn bouncing_poly_superellipsoid_conserves_energy() {
 fn colliding_particles_conserve_momentum() {
     let mut s = Scene::<D3>::new();
     let m = s.add_material(knks(2e5, 0.4)).unwrap();
-    let a = utils::superquadric(&s, psuper((0.5, 1.4)), Vec3::new(-0.12, 0.0, 0.0), Quat::from_euler_angles(0.3, 0.2, 0.1), m, 1.0)
-        .unwrap();
+    let a = utils::superquadric(
+        &s,
+        psuper((0.5, 1.4)),
+        Vec3::new(-0.12, 0.0, 0.0),
+        Quat::from_euler_angles(0.3, 0.2, 0.1),
+        m,
+        1.0,
+    )
+    .unwrap();
     let se = Shape3::Superellipsoid(Superellipsoid::new(0.07, 0.05, 0.04, 0.4, 0.8).unwrap());
-    let b = utils::superquadric(&s, se, Vec3::new(0.12, 0.02, -0.01), Quat::from_euler_angles(-0.5, 0.7, 0.2), m, 1.0).unwrap();
+    let b = utils::superquadric(&s, se, Vec3::new(0.12, 0.02, -0.01), Quat::from_euler_angles(-0.5, 0.7, 0.2), m, 1.0)
+        .unwrap();
     let (ia, ib) = (s.add_body(a).unwrap(), s.add_body(b).unwrap());
     s.bodies[ia].state.vel = Vec3::new(1.0, 0.05, 0.0);
     s.bodies[ia].state.ang_vel = Vec3::new(0.0, 4.0, -6.0);
@@ -133,13 +141,23 @@ fn colliding_particles_conserve_momentum() {
     }
     let (p1, l1) = momentum(&s);
     let lb = l_before.expect("the particles collided");
-    eprintln!("contact steps {touched}; |dp| {:.2e}, |dL| {:.2e} (|L| {:.2e})", (p1 - p0).norm(), (l1 - lb).norm(), lb.norm());
+    eprintln!(
+        "contact steps {touched}; |dp| {:.2e}, |dL| {:.2e} (|L| {:.2e})",
+        (p1 - p0).norm(),
+        (l1 - lb).norm(),
+        lb.norm()
+    );
     assert!(touched > 50, "contact lasted {touched} steps");
     assert!((p1 - p0).norm() < 1e-12 * p0.norm().max(1.0), "linear momentum changed by {:e}", (p1 - p0).norm());
     // Angular momentum about the origin: the contact forces act at one point, equal and opposite;
     // between the sample before the contact and the end it changes only by the O(dt) leapfrog
     // offset of the positions.
-    assert!((l1 - lb).norm() < 2e-4 * lb.norm(), "angular momentum changed by {:e} of {:e}", (l1 - lb).norm(), lb.norm());
+    assert!(
+        (l1 - lb).norm() < 2e-4 * lb.norm(),
+        "angular momentum changed by {:e} of {:e}",
+        (l1 - lb).norm(),
+        lb.norm()
+    );
 }
 
 #[test]

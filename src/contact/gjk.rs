@@ -247,12 +247,7 @@ impl Default for GjkSettings {
 /// Distance between the convex sets with support maps `sa`, `sb` (world frame; `s(n)` maximises
 /// `n·x`), starting from the direction guess `v0` (≈ `pa − pb`, e.g. minus the cached contact
 /// normal). Algorithm 2 of the paper without the sweeping spheres.
-pub fn gjk_distance(
-    sa: impl Fn(&Vec3) -> Vec3,
-    sb: impl Fn(&Vec3) -> Vec3,
-    v0: &Vec3,
-    set: &GjkSettings,
-) -> GjkOutput {
+pub fn gjk_distance(sa: impl Fn(&Vec3) -> Vec3, sb: impl Fn(&Vec3) -> Vec3, v0: &Vec3, set: &GjkSettings) -> GjkOutput {
     let mut s = Simplex::default();
     let mut v = if v0.norm_squared() > 0.0 && v0.iter().all(|x| x.is_finite()) { *v0 } else { Vec3::x() };
     let mut first = true;
@@ -335,12 +330,20 @@ mod tests {
 
     #[test]
     fn cubes_face_to_face_and_intersection() {
-        let o =
-            gjk_distance(cube(Vec3::zeros(), 1.0), cube(Vec3::new(2.5, 0.3, 0.2), 1.0), &Vec3::x(), &GjkSettings::default());
+        let o = gjk_distance(
+            cube(Vec3::zeros(), 1.0),
+            cube(Vec3::new(2.5, 0.3, 0.2), 1.0),
+            &Vec3::x(),
+            &GjkSettings::default(),
+        );
         assert_eq!(o.status, GjkStatus::Converged);
         assert!((o.distance - 0.5).abs() < 1e-12, "{o:?}");
-        let o =
-            gjk_distance(cube(Vec3::zeros(), 1.0), cube(Vec3::new(1.5, 0.3, 0.2), 1.0), &Vec3::x(), &GjkSettings::default());
+        let o = gjk_distance(
+            cube(Vec3::zeros(), 1.0),
+            cube(Vec3::new(1.5, 0.3, 0.2), 1.0),
+            &Vec3::x(),
+            &GjkSettings::default(),
+        );
         assert_eq!(o.status, GjkStatus::Intersecting);
     }
 

@@ -107,7 +107,8 @@ mod tests {
     #[test]
     fn blocky_face_to_face() {
         let a = Shape3::Superellipsoid(Superellipsoid::new(1.0, 1.0, 1.0, 0.2, 0.2).unwrap());
-        let b = Shape3::PolySuperellipsoid(PolySuperellipsoid::new([1.0, 1.0], [1.0, 1.0], [1.0, 1.0], 0.2, 0.2).unwrap());
+        let b =
+            Shape3::PolySuperellipsoid(PolySuperellipsoid::new([1.0, 1.0], [1.0, 1.0], [1.0, 1.0], 0.2, 0.2).unwrap());
         for algo in ALGOS {
             let (t, s) = query(
                 &a,

@@ -42,13 +42,8 @@ pub struct InteractionLoop {
 }
 
 /// Every shape kind, in index order.
-const KINDS: [ShapeKind; ShapeKind::COUNT] = [
-    ShapeKind::Sphere,
-    ShapeKind::Disk,
-    ShapeKind::Wall,
-    ShapeKind::Superellipsoid,
-    ShapeKind::PolySuperellipsoid,
-];
+const KINDS: [ShapeKind; ShapeKind::COUNT] =
+    [ShapeKind::Sphere, ShapeKind::Disk, ShapeKind::Wall, ShapeKind::Superellipsoid, ShapeKind::PolySuperellipsoid];
 
 const PAR_MIN: usize = 512;
 
@@ -298,15 +293,8 @@ fn update_interaction<D: Dim>(
     };
     let def = Pose::default();
     let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
-    let (t, st) = <D::Shape as NarrowPhase<D>>::collide(
-        &b1.shape,
-        &b1.state,
-        pose(i.id1),
-        &b2.shape,
-        &b2.state,
-        pose(i.id2),
-        &q,
-    );
+    let (t, st) =
+        <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, pose(i.id1), &b2.shape, &b2.state, pose(i.id2), &q);
     if let Some(st) = st {
         lp.stats.record(&st, t.is_some());
     }

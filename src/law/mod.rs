@@ -125,9 +125,7 @@ impl PhysFunctor {
             PhysFunctor::Frict => "Ip2_FrictMat_FrictMat_FrictPhys",
             PhysFunctor::RolFrict => "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
             PhysFunctor::Superquadrics => "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
-            PhysFunctor::PolySuperellipsoid => {
-                "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys"
-            }
+            PhysFunctor::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
         }
     }
     /// Can it handle these two materials?

@@ -125,9 +125,27 @@ functor_class!(
     PyGeomFunctor { f: Mutex::new(RGeom::SphereSphere) },
     ["interactionDetectionFactor", "avoidGranularRatcheting", "updateRotations", "creep"]
 );
-functor_class!(Ig2WallSphere, "Ig2_Wall_Sphere_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::WallSphere) }, []);
-functor_class!(Ig2DiskDisk, "Ig2_Disk_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::DiskDisk) }, []);
-functor_class!(Ig2WallDisk, "Ig2_Wall_Disk_ScGeom", PyGeomFunctor, PyGeomFunctor { f: Mutex::new(RGeom::WallDisk) }, []);
+functor_class!(
+    Ig2WallSphere,
+    "Ig2_Wall_Sphere_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallSphere) },
+    []
+);
+functor_class!(
+    Ig2DiskDisk,
+    "Ig2_Disk_Disk_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::DiskDisk) },
+    []
+);
+functor_class!(
+    Ig2WallDisk,
+    "Ig2_Wall_Disk_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallDisk) },
+    []
+);
 functor_class!(
     Ip2Frict,
     "Ip2_FrictMat_FrictMat_FrictPhys",

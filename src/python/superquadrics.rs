@@ -4,8 +4,8 @@
 
 use super::body::{body_do, finish_body, BodyInner, PyBody};
 use super::handle::{sim_err, AnyScene};
-use super::omega::global;
 use super::material::PyMaterial;
+use super::omega::global;
 use super::values::{extract_quat, type_name, Quaternion, Vector2, Vector3};
 use crate::body::{Body, State};
 use crate::contact::{query, Algorithm};
@@ -261,12 +261,16 @@ pub fn _superquadric(
     color: Option<(f64, f64, f64)>,
 ) -> PyResult<PyBody> {
     let shape = match (kind, r.len()) {
-        ("Superquadrics", 3) => Shape3::Superellipsoid(Superellipsoid::new(r[0], r[1], r[2], eps1, eps2).map_err(sim_err)?),
+        ("Superquadrics", 3) => {
+            Shape3::Superellipsoid(Superellipsoid::new(r[0], r[1], r[2], eps1, eps2).map_err(sim_err)?)
+        }
         ("PolySuperellipsoid", 6) => Shape3::PolySuperellipsoid(
             PolySuperellipsoid::new([r[0], r[1]], [r[2], r[3]], [r[4], r[5]], eps1, eps2).map_err(sim_err)?,
         ),
         ("Superquadrics", n) => {
-            return Err(PyValueError::new_err(format!("rxyz has {n} half-lengths: a superellipsoid needs 3 (rx, ry, rz)")))
+            return Err(PyValueError::new_err(format!(
+                "rxyz has {n} half-lengths: a superellipsoid needs 3 (rx, ry, rz)"
+            )))
         }
         ("PolySuperellipsoid", n) => {
             return Err(PyValueError::new_err(format!(

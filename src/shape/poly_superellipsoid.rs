@@ -86,7 +86,15 @@ impl PolySuperellipsoid {
         let plus = Vec3::new(rx[0], ry[0], rz[0]);
         let minus = Vec3::new(rx[1], ry[1], rz[1]);
         let mass = MassProperties::from_octants(&plus, &minus, eps1, eps2);
-        let mut sh = PolySuperellipsoid { plus, minus, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
+        let mut sh = PolySuperellipsoid {
+            plus,
+            minus,
+            oct: Octants::new(eps1, eps2),
+            mass,
+            req: 0.0,
+            bound: 0.0,
+            color: [0.8, 0.8, 0.8],
+        };
         sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
         sh.bound = sh.bounding_radius(&sh.mass.centre);
         Ok(sh)

@@ -255,9 +255,9 @@ impl Octants {
             return Vec3::zeros();
         }
         let m = m * (1.0 / mmax); // the point depends on the direction only: scale out for range safety
-        // The powers of Eq. (37), by `exp(e ln x)` with shared logarithms where the exponent has
-        // no fast form (three logarithms and five exponentials instead of five `powf` at
-        // eps = (0.4, 1.5)); `ln 0 = -inf` gives the exact zeros.
+                                  // The powers of Eq. (37), by `exp(e ln x)` with shared logarithms where the exponent has
+                                  // no fast form (three logarithms and five exponentials instead of five `powf` at
+                                  // eps = (0.4, 1.5)); `ln 0 = -inf` gives the exact zeros.
         let (s1, t, s2, e1, e2) = (self.s1, self.t, self.s2, self.eps1, self.eps2);
         let (a, b, la, lb) = if fast_exp(s1) {
             (pw(m.x, s1), pw(m.y, s1), Real::NAN, Real::NAN)
@@ -601,7 +601,8 @@ impl Superellipsoid {
         check_eps("eps2", eps2)?;
         let r = Vec3::new(rx, ry, rz);
         let mass = MassProperties::from_octants(&r, &r, eps1, eps2);
-        let mut sh = Superellipsoid { r, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
+        let mut sh =
+            Superellipsoid { r, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
         sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
         sh.bound = sh.bounding_radius(&sh.mass.centre);
         Ok(sh)
