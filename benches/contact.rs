@@ -21,15 +21,13 @@ fn random_quat(r: &mut Pcg64) -> Quat {
 fn shape(kind: &str, r: &mut Pcg64) -> Shape3 {
     let e = |r: &mut Pcg64| r.random_range(0.4..1.6);
     match kind {
-        "se" => Shape3::Superellipsoid(
+        "se" => Shape3::from(
             Superellipsoid::new(0.1, r.random_range(0.04..0.1), r.random_range(0.04..0.1), e(r), e(r)).unwrap(),
         ),
         "pse" => {
             let mut h = || r.random_range(0.03..0.08);
             let rs = [h(), h(), h(), h(), h(), h()];
-            Shape3::PolySuperellipsoid(
-                PolySuperellipsoid::new([rs[0], rs[1]], [rs[2], rs[3]], [rs[4], rs[5]], e(r), e(r)).unwrap(),
-            )
+            Shape3::from(PolySuperellipsoid::new([rs[0], rs[1]], [rs[2], rs[3]], [rs[4], rs[5]], e(r), e(r)).unwrap())
         }
         "sphere" => Shape3::Sphere(Sphere::new(0.05).unwrap()),
         _ => Shape3::Wall(Wall::new(2, 1, 3).unwrap()),

@@ -37,7 +37,7 @@ fn scene() -> Scene<D3> {
                     r.random_range(0.0..6.3),
                 );
                 let pos = Vec3::new(0.1 + 0.2 * i as f64, 0.1 + 0.2 * j as f64, 0.1 + 0.2 * k as f64);
-                let b = utils::superquadric(&s, Shape3::PolySuperellipsoid(sh), pos, q, m, 1.0).unwrap();
+                let b = utils::superquadric(&s, Shape3::from(sh), pos, q, m, 1.0).unwrap();
                 s.add_body(b).unwrap();
             }
         }

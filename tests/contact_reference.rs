@@ -128,10 +128,8 @@ enum Params {
 impl Params {
     fn shape3(&self) -> Shape3 {
         match *self {
-            Params::Se { r, e1, e2 } => Shape3::Superellipsoid(Superellipsoid::new(r[0], r[1], r[2], e1, e2).unwrap()),
-            Params::Poly { rx, ry, rz, e1, e2 } => {
-                Shape3::PolySuperellipsoid(PolySuperellipsoid::new(rx, ry, rz, e1, e2).unwrap())
-            }
+            Params::Se { r, e1, e2 } => Shape3::from(Superellipsoid::new(r[0], r[1], r[2], e1, e2).unwrap()),
+            Params::Poly { rx, ry, rz, e1, e2 } => Shape3::from(PolySuperellipsoid::new(rx, ry, rz, e1, e2).unwrap()),
             Params::Sphere { r } => Shape3::Sphere(Sphere::new(r).unwrap()),
             Params::Wall { axis, sense } => Shape3::Wall(Wall::new(axis, sense, 3).unwrap()),
         }
@@ -150,12 +148,12 @@ impl Params {
     fn code(&self) -> String {
         match self {
             Params::Se { r, e1, e2 } => format!(
-                "Shape3::Superellipsoid(Superellipsoid::new({:?}, {:?}, {:?}, {e1:?}, {e2:?}).unwrap())",
+                "Shape3::from(Superellipsoid::new({:?}, {:?}, {:?}, {e1:?}, {e2:?}).unwrap())",
                 r[0], r[1], r[2]
             ),
-            Params::Poly { rx, ry, rz, e1, e2 } => format!(
-                "Shape3::PolySuperellipsoid(PolySuperellipsoid::new({rx:?}, {ry:?}, {rz:?}, {e1:?}, {e2:?}).unwrap())"
-            ),
+            Params::Poly { rx, ry, rz, e1, e2 } => {
+                format!("Shape3::from(PolySuperellipsoid::new({rx:?}, {ry:?}, {rz:?}, {e1:?}, {e2:?}).unwrap())")
+            }
             Params::Sphere { r } => format!("Shape3::Sphere(Sphere::new({r:?}).unwrap())"),
             Params::Wall { axis, sense } => format!("Shape3::Wall(Wall::new({axis}, {sense}, 3).unwrap())"),
         }

@@ -47,7 +47,7 @@ fn hybrid_converges_where_pcn_stalls() {
     // Two blocky poly-superellipsoids (eps = 0.3) side by side, B slightly tilted: a flat
     // face-to-face contact, searched from the line of mass centres as in Fig. 18.
     let shape = || PolySuperellipsoid::new([1.0, 0.8], [0.6, 0.6], [0.5, 0.7], 0.3, 0.3).unwrap();
-    let (a, b) = (Shape3::PolySuperellipsoid(shape()), Shape3::PolySuperellipsoid(shape()));
+    let (a, b) = (Shape3::from(shape()), Shape3::from(shape()));
     let ca = match &a {
         Shape3::PolySuperellipsoid(s) => s.mass_properties().centre,
         _ => unreachable!(),

@@ -37,7 +37,7 @@ fn engines(s: &mut Scene<D3>, damping: Real, gravity: [Real; 3], algo: Algorithm
 
 fn psuper(eps: (Real, Real)) -> Shape3 {
     let r = [0.08, 0.04, 0.064, 0.072, 0.032, 0.048];
-    Shape3::PolySuperellipsoid(PolySuperellipsoid::new([r[0], r[1]], [r[2], r[3]], [r[4], r[5]], eps.0, eps.1).unwrap())
+    Shape3::from(PolySuperellipsoid::new([r[0], r[1]], [r[2], r[3]], [r[4], r[5]], eps.0, eps.1).unwrap())
 }
 
 fn energy(s: &Scene<D3>, g: Real) -> Real {
@@ -108,7 +108,7 @@ fn colliding_particles_conserve_momentum() {
         1.0,
     )
     .unwrap();
-    let se = Shape3::Superellipsoid(Superellipsoid::new(0.07, 0.05, 0.04, 0.4, 0.8).unwrap());
+    let se = Shape3::from(Superellipsoid::new(0.07, 0.05, 0.04, 0.4, 0.8).unwrap());
     let b = utils::superquadric(&s, se, Vec3::new(0.12, 0.02, -0.01), Quat::from_euler_angles(-0.5, 0.7, 0.2), m, 1.0)
         .unwrap();
     let (ia, ib) = (s.add_body(a).unwrap(), s.add_body(b).unwrap());
@@ -167,7 +167,7 @@ fn superellipsoid_at_rest_sinks_by_mg_over_kn() {
     let mut s = Scene::<D3>::new();
     let m = s.add_material(knks(kn, 0.5)).unwrap();
     s.add_body(utils::wall3(0.0, 2, 1, m).unwrap()).unwrap();
-    let se = Shape3::Superellipsoid(Superellipsoid::new(0.05, 0.04, 0.03, 0.5, 0.5).unwrap());
+    let se = Shape3::from(Superellipsoid::new(0.05, 0.04, 0.03, 0.5, 0.5).unwrap());
     let b = utils::superquadric(&s, se, Vec3::new(0.0, 0.0, 0.031), Quat::identity(), m, 1.0).unwrap();
     let id = s.add_body(b).unwrap();
     engines(&mut s, 0.3, [0.0, 0.0, -g], Algorithm::Hybrid);

@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn round_superellipsoids_are_spheres() {
-        let a = Shape3::Superellipsoid(Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap());
+        let a = Shape3::from(Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap());
         let b = Shape3::Sphere(Sphere::new(0.5).unwrap());
         let dir = Vec3::new(0.3, -0.5, 0.8).normalize();
         let qa = Quat::from_euler_angles(0.3, 0.2, 1.0);
@@ -106,9 +106,8 @@ mod tests {
 
     #[test]
     fn blocky_face_to_face() {
-        let a = Shape3::Superellipsoid(Superellipsoid::new(1.0, 1.0, 1.0, 0.2, 0.2).unwrap());
-        let b =
-            Shape3::PolySuperellipsoid(PolySuperellipsoid::new([1.0, 1.0], [1.0, 1.0], [1.0, 1.0], 0.2, 0.2).unwrap());
+        let a = Shape3::from(Superellipsoid::new(1.0, 1.0, 1.0, 0.2, 0.2).unwrap());
+        let b = Shape3::from(PolySuperellipsoid::new([1.0, 1.0], [1.0, 1.0], [1.0, 1.0], 0.2, 0.2).unwrap());
         for algo in ALGOS {
             let (t, s) = query(
                 &a,

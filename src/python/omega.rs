@@ -1002,7 +1002,8 @@ impl FrictPhys {
 
 // ---------------------------------------------------------------- body constructors
 
-fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
+/// Density of a Python material object (TypeError for anything else).
+pub(crate) fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
     let pm = m
         .cast::<PyMaterial>()
         .map_err(|_| PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m))))?;

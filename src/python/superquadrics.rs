@@ -4,9 +4,8 @@
 
 use super::body::{body_do, finish_body, BodyInner, PyBody};
 use super::handle::{sim_err, AnyScene};
-use super::material::PyMaterial;
-use super::omega::global;
-use super::values::{extract_quat, type_name, Quaternion, Vector2, Vector3};
+use super::omega::{global, mat_density};
+use super::values::{extract_quat, Quaternion, Vector2, Vector3};
 use crate::body::{Body, State};
 use crate::contact::{query, Algorithm};
 use crate::math::{Quat, Vec3, D2, D3};
@@ -41,10 +40,6 @@ fn body3(b: &PyBody, py: Python<'_>) -> PyResult<(Shape3, State<D3>)> {
         let b3 = As3::as3(&*body).ok_or_else(|| PyTypeError::new_err("a 3D body is needed"))?;
         Ok::<_, PyErr>((b3.shape.clone(), b3.state.clone()))
     })
-}
-
-fn mass_of(s: &Shape3) -> Option<&MassProperties> {
-    s.mass_properties()
 }
 
 /// Superellipsoid shape of Eq. (6) (SudoDEM's `Superquadrics`; view on a body).
@@ -155,7 +150,7 @@ macro_rules! superquadric_common {
                 f: impl FnOnce(&MassProperties, &State<D3>) -> PyResult<R>,
             ) -> PyResult<R> {
                 let (sh, st) = body3(&self.body.borrow(py), py)?;
-                let m = mass_of(&sh).ok_or_else(|| PyTypeError::new_err("not a superquadric"))?;
+                let m = sh.mass_properties().ok_or_else(|| PyTypeError::new_err("not a superquadric"))?;
                 f(m, &st)
             }
             fn eps_pair(&self, py: Python<'_>) -> PyResult<[f64; 2]> {
@@ -230,13 +225,6 @@ superquadric_common!(PyPolySuperellipsoid, {
     }
 });
 
-fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
-    let pm = m
-        .cast::<PyMaterial>()
-        .map_err(|_| PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m))))?;
-    pm.borrow().with(py, |m, _| Ok(m.density()))
-}
-
 /// A superellipsoid (`kind = "Superquadrics"`, `r = [rx, ry, rz]`) or poly-superellipsoid
 /// (`kind = "PolySuperellipsoid"`, `r = [rx+, rx-, ry+, ry-, rz+, rz-]`) body, not yet in the
 /// scene, whose geometric frame has orientation `ori` (identity if None); the body's state sits
@@ -261,10 +249,8 @@ pub fn _superquadric(
     color: Option<(f64, f64, f64)>,
 ) -> PyResult<PyBody> {
     let shape = match (kind, r.len()) {
-        ("Superquadrics", 3) => {
-            Shape3::Superellipsoid(Superellipsoid::new(r[0], r[1], r[2], eps1, eps2).map_err(sim_err)?)
-        }
-        ("PolySuperellipsoid", 6) => Shape3::PolySuperellipsoid(
+        ("Superquadrics", 3) => Shape3::from(Superellipsoid::new(r[0], r[1], r[2], eps1, eps2).map_err(sim_err)?),
+        ("PolySuperellipsoid", 6) => Shape3::from(
             PolySuperellipsoid::new([r[0], r[1]], [r[2], r[3]], [r[4], r[5]], eps1, eps2).map_err(sim_err)?,
         ),
         ("Superquadrics", n) => {

@@ -81,10 +81,22 @@ pub enum Shape3 {
     Sphere(Sphere),
     /// Infinite axis-aligned plane.
     Wall(Wall),
-    /// Superellipsoid (Eq. 6).
-    Superellipsoid(Superellipsoid),
-    /// Poly-superellipsoid (Eqs. 7–8).
-    PolySuperellipsoid(PolySuperellipsoid),
+    /// Superellipsoid (Eq. 6); boxed so that bodies of small shapes (spheres) stay small.
+    Superellipsoid(Box<Superellipsoid>),
+    /// Poly-superellipsoid (Eqs. 7–8); boxed like the superellipsoid.
+    PolySuperellipsoid(Box<PolySuperellipsoid>),
+}
+
+impl From<Superellipsoid> for Shape3 {
+    fn from(s: Superellipsoid) -> Self {
+        Shape3::Superellipsoid(Box::new(s))
+    }
+}
+
+impl From<PolySuperellipsoid> for Shape3 {
+    fn from(s: PolySuperellipsoid) -> Self {
+        Shape3::PolySuperellipsoid(Box::new(s))
+    }
 }
 
 impl Shape3 {
