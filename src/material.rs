@@ -70,7 +70,7 @@ impl Default for RolFrictMat {
 }
 
 /// Material with explicit normal and tangential stiffnesses, SudoDEM's `SuperquadricsMat` and
-/// `PolySuperellipsoidMat` (`Kn, Ks, frictionAngle, betan, betas, density`).
+/// `PolySuperellipsoidMat`, `GJKParticleMat` (`Kn, Ks, frictionAngle, betan, betas, density`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct KnKsMat {
     /// Friction angle, density and viscous ratios (`young`, `poisson` unused).
@@ -98,6 +98,8 @@ pub enum Material {
     Superquadrics(KnKsMat),
     /// `PolySuperellipsoidMat`.
     PolySuperellipsoid(KnKsMat),
+    /// `GJKParticleMat`.
+    GjkParticle(KnKsMat),
 }
 
 /// Material kind tag used by the physics dispatch.
@@ -111,6 +113,8 @@ pub enum MaterialKind {
     Superquadrics,
     /// `PolySuperellipsoidMat`.
     PolySuperellipsoid,
+    /// `GJKParticleMat`.
+    GjkParticle,
 }
 
 impl MaterialKind {
@@ -121,6 +125,7 @@ impl MaterialKind {
             MaterialKind::RolFrict => "RolFrictMat",
             MaterialKind::Superquadrics => "SuperquadricsMat",
             MaterialKind::PolySuperellipsoid => "PolySuperellipsoidMat",
+            MaterialKind::GjkParticle => "GJKParticleMat",
         }
     }
 }
@@ -133,6 +138,7 @@ impl Material {
             Material::RolFrict(_) => MaterialKind::RolFrict,
             Material::Superquadrics(_) => MaterialKind::Superquadrics,
             Material::PolySuperellipsoid(_) => MaterialKind::PolySuperellipsoid,
+            Material::GjkParticle(_) => MaterialKind::GjkParticle,
         }
     }
     /// The FrictMat part every material here has.
@@ -140,7 +146,7 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &r.frict,
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => &k.frict,
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => &k.frict,
         }
     }
     /// Mutable FrictMat part.
@@ -148,7 +154,7 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &mut r.frict,
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => &mut k.frict,
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => &mut k.frict,
         }
     }
     /// Explicit stiffnesses `(Kn, Ks)` of the materials that have them.
@@ -156,7 +162,9 @@ impl Material {
         match self {
             Material::Frict(_) => None,
             Material::RolFrict(r) => Some((r.kn, r.ks)),
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => Some((k.kn, k.ks)),
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => {
+                Some((k.kn, k.ks))
+            }
         }
     }
     /// Density [kg/m³].

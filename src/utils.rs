@@ -37,7 +37,8 @@ pub fn disk(scene: &Scene<D2>, center: [Real; 2], radius: Real, z_dim: Real, mat
     Ok(Body::new(Shape2::Disk(s), mat, state))
 }
 
-/// A dynamic superellipsoid or poly-superellipsoid body of material `mat`: the state sits at the
+/// A dynamic superellipsoid, poly-superellipsoid or GJK particle body of material `mat` (any
+/// shape with [`Shape3::mass_properties`]): the state sits at the
 /// mass centre `pos` with the principal axes of inertia; the shape's geometric frame (Eqs. 6–8)
 /// has orientation `shape_ori`. Mass = density × volume, inertia = density × principal moments ×
 /// `inertia_scale`; integrated with the aspherical rotation.
@@ -49,9 +50,9 @@ pub fn superquadric(
     mat: usize,
     inertia_scale: Real,
 ) -> Result<Body<D3>, SimError> {
-    let mp = *shape
-        .mass_properties()
-        .ok_or_else(|| SimError::Invalid("superquadric() needs a superellipsoid or poly-superellipsoid".into()))?;
+    let mp = *shape.mass_properties().ok_or_else(|| {
+        SimError::Invalid("superquadric() needs a superellipsoid, poly-superellipsoid or GJK particle".into())
+    })?;
     crate::error::check_positive("inertiaScale", inertia_scale)?;
     for (i, c) in pos.iter().enumerate() {
         check_finite(["pos[0]", "pos[1]", "pos[2]"][i], *c)?;
@@ -71,6 +72,15 @@ pub fn superquadric(
 
 fn material_density(d: Option<Real>, mat: usize) -> Result<Real, SimError> {
     d.ok_or_else(|| SimError::range("material", mat, "must be the id of a material in O.materials"))
+}
+
+/// A fixed triangular facet body from three world vertices (SudoDEM's `utils.facet`); the body
+/// sits at the triangle's centroid.
+pub fn facet(vertices: [Vec3; 3], mat: usize) -> Result<Body<D3>, SimError> {
+    let (f, c) = crate::shape::Facet::from_world(vertices)?;
+    let mut b = Body::new(Shape3::from(f), mat, State { pos: c, ..Default::default() });
+    b.dynamic = false;
+    Ok(b)
 }
 
 /// An infinite wall (fixed, non-dynamic) at coordinate `position` along `axis`.
@@ -100,8 +110,8 @@ pub fn wall2(position: Real, axis: usize, sense: i32, mat: usize) -> Result<Body
 
 /// Porosity of the box `[lo, hi]` by voxel sampling (SudoDEM's `utils.voxelPorosity`): the
 /// fraction of voxel centres inside no particle, with `resolution` voxels along the box's longest
-/// side. Spheres, superellipsoids and poly-superellipsoids count (inside–outside function of
-/// Eqs. 6–8 ≤ 1); walls do not.
+/// side. Spheres, superellipsoids and poly-superellipsoids (inside–outside function of Eqs. 6–8
+/// ≤ 1) and GJK particles (kernel and margin) count; walls and facets do not.
 pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) -> Result<Real, SimError> {
     use crate::shape::ShapeSet;
     if !(1..=2000).contains(&resolution) {
@@ -129,7 +139,19 @@ pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) 
                 let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
                 Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
             }
-            Shape3::Wall(_) => continue,
+            Shape3::GjkParticle(g) => {
+                // Inside the swept kernel: the kernel's distance to the point is at most the margin.
+                let pose = crate::contact::support::Pose::of(&b.shape, &b.state.pos, &b.state.ori);
+                let placed = crate::contact::support::Placed::with_pose(&b.shape, &b.state.pos, &pose)
+                    .ok_or_else(|| SimError::Invalid("GJK particle without support map".into()))?;
+                let margin = g.margin() + g.kernel().round_radius();
+                let set = crate::contact::gjk::GjkSettings { separation: margin, ..Default::default() };
+                Box::new(move |p: &Vec3| {
+                    let o = crate::contact::gjk::gjk_distance(|n| placed.kernel_support(n), |_| *p, &Vec3::x(), &set);
+                    o.status != crate::contact::gjk::GjkStatus::Separated && o.distance <= margin
+                })
+            }
+            Shape3::Wall(_) | Shape3::Facet(_) => continue,
         };
         let bb = b.shape.aabb(&b.state.pos, &b.state.ori);
         let range = |i: usize| -> (usize, usize) {

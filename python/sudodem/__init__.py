@@ -18,6 +18,10 @@ from ._core import (
     Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys,
     Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys,
     SuperquadricsLaw, PolySuperellipsoidLaw,
+    GJKParticleMat, GJKParticle, Facet,
+    Bo1_GJKParticle_Aabb, Bo1_Facet_Aabb, Ig2_GJKParticle_GJKParticle_GJKParticleGeom,
+    Ig2_Wall_GJKParticle_GJKParticleGeom, Ig2_Facet_GJKParticle_GJKParticleGeom, Ig2_Facet_Sphere_ScGeom,
+    Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys, GJKParticleLaw,
     Functor, BoundFunctor, IGeomFunctor, IPhysFunctor, LawFunctor,
     Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Disk_Aabb,
     Ig2_Sphere_Sphere_ScGeom, Ig2_Sphere_Sphere_ScGeom6D, Ig2_Wall_Sphere_ScGeom, Ig2_Disk_Disk_ScGeom, Ig2_Wall_Disk_ScGeom,
@@ -31,8 +35,10 @@ __version__ = _core.__version__
 
 #: SudoDEM's names of the geometry and physics records of superquadric contacts: the same views
 #: (``PenetrationDepth``, ``contactAngle``, ``normal``, ``point1``... / ``kn``, ``ks``, ``normalForce``...).
-PolySuperellipsoidGeom = SuperquadricsGeom = ScGeom
-PolySuperellipsoidPhys = SuperquadricsPhys = FrictPhys
+PolySuperellipsoidGeom = SuperquadricsGeom = GJKParticleGeom = ScGeom
+PolySuperellipsoidPhys = SuperquadricsPhys = GJKParticlePhys = FrictPhys
+#: ``Ig2_Facet_Sphere_ScGeom6D``: the same functor as ``Ig2_Facet_Sphere_ScGeom``.
+Ig2_Facet_Sphere_ScGeom6D = Ig2_Facet_Sphere_ScGeom
 
 #: The 3D simulation.
 O = Omega(3)
@@ -44,6 +50,12 @@ from ._superquadrics_utils import (  # noqa: E402
     NewSuperquadrics, NewSuperquadrics2, NewSuperquadrics_rot, NewSuperquadrics_rot2,
     NewPolySuperellipsoid, NewPolySuperellipsoid_rot,
 )
+from . import _gjkparticle_utils  # noqa: E402
+from ._gjkparticle_utils import (  # noqa: E402
+    GJKSphere, GJKPolyhedron, GJKCone, GJKCylinder, GJKCuboid, NewGJKParticle, NewGJKParticle2,
+)
+from . import geom  # noqa: E402
+from .utils import facet  # noqa: E402
 
 
 def contact(a, b, algorithm="hybrid", warm=None, stats=False):
@@ -91,6 +103,12 @@ __all__ = [
     "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
     "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
     "SuperquadricsLaw", "PolySuperellipsoidLaw",
+    "GJKParticleMat", "GJKParticle", "Facet", "GJKParticleGeom", "GJKParticlePhys",
+    "Bo1_GJKParticle_Aabb", "Bo1_Facet_Aabb", "Ig2_GJKParticle_GJKParticle_GJKParticleGeom",
+    "Ig2_Wall_GJKParticle_GJKParticleGeom", "Ig2_Facet_GJKParticle_GJKParticleGeom", "Ig2_Facet_Sphere_ScGeom",
+    "Ig2_Facet_Sphere_ScGeom6D", "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys", "GJKParticleLaw",
+    "GJKSphere", "GJKPolyhedron", "GJKCone", "GJKCylinder", "GJKCuboid", "NewGJKParticle", "NewGJKParticle2",
+    "geom", "facet",
     "NewSuperquadrics", "NewSuperquadrics2", "NewSuperquadrics_rot", "NewSuperquadrics_rot2",
     "NewPolySuperellipsoid", "NewPolySuperellipsoid_rot", "contact", "contactStats",
     "Functor", "BoundFunctor", "IGeomFunctor", "IPhysFunctor", "LawFunctor",

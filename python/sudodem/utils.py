@@ -5,7 +5,7 @@ from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them 
 from ._common import defaultMaterial, randomColor, resolve_material
 
 __all__ = ["sphere", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
-           "aabbExtrema", "voxelPorosity"]
+           "aabbExtrema", "voxelPorosity", "facet"]
 
 
 def _O():
@@ -27,6 +27,17 @@ def wall(position, axis, sense=0, color=None, material=-1, mask=1):
     interacting side: +1 positive, -1 negative, 0 both. ``position`` may be a number or a point."""
     mat = resolve_material(_O(), material)
     return _core._wall(position, axis, sense, mat, 3, mask, color)
+
+
+def facet(vertices, dynamic=None, fixed=True, wire=True, color=None, highlight=False, noBound=False, material=-1,
+          mask=1, chain=-1):
+    """A fixed triangular facet from three world ``vertices`` (the body sits at their centroid);
+    two-sided, usable by spheres (``Ig2_Facet_Sphere_ScGeom``) and GJK particles
+    (``Ig2_Facet_GJKParticle_GJKParticleGeom``). ``wire``, ``highlight``, ``noBound``, ``chain`` are
+    accepted for SudoDEM scripts (display/bookkeeping only)."""
+    mat = resolve_material(_O(), material)
+    v = [tuple(float(x) for x in p) for p in vertices]
+    return _core._facet(v, mat, dynamic, fixed, mask, color)
 
 
 def unbalancedForce(useMaxForce=False):

@@ -37,6 +37,10 @@ pub enum BoundFunctor {
     Superquadrics,
     /// `Bo1_PolySuperellipsoid_Aabb`.
     PolySuperellipsoid,
+    /// `Bo1_GJKParticle_Aabb`.
+    GjkParticle,
+    /// `Bo1_Facet_Aabb`.
+    Facet,
 }
 
 impl BoundFunctor {
@@ -48,6 +52,8 @@ impl BoundFunctor {
             BoundFunctor::Wall => ShapeKind::Wall,
             BoundFunctor::Superquadrics => ShapeKind::Superellipsoid,
             BoundFunctor::PolySuperellipsoid => ShapeKind::PolySuperellipsoid,
+            BoundFunctor::GjkParticle => ShapeKind::GjkParticle,
+            BoundFunctor::Facet => ShapeKind::Facet,
         }
     }
     /// SudoDEM's class name.
@@ -58,6 +64,8 @@ impl BoundFunctor {
             BoundFunctor::Wall => "Bo1_Wall_Aabb",
             BoundFunctor::Superquadrics => "Bo1_Superquadrics_Aabb",
             BoundFunctor::PolySuperellipsoid => "Bo1_PolySuperellipsoid_Aabb",
+            BoundFunctor::GjkParticle => "Bo1_GJKParticle_Aabb",
+            BoundFunctor::Facet => "Bo1_Facet_Aabb",
         }
     }
     /// The functor bounding a kind of shape.
@@ -68,6 +76,8 @@ impl BoundFunctor {
             ShapeKind::Wall => BoundFunctor::Wall,
             ShapeKind::Superellipsoid => BoundFunctor::Superquadrics,
             ShapeKind::PolySuperellipsoid => BoundFunctor::PolySuperellipsoid,
+            ShapeKind::GjkParticle => BoundFunctor::GjkParticle,
+            ShapeKind::Facet => BoundFunctor::Facet,
         }
     }
 }

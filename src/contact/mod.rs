@@ -6,13 +6,17 @@
 //! - superellipsoids, poly-superellipsoids and spheres among each other: PCN (Algorithm 1,
 //!   [`pcn`]), GJK on eroded shapes (Algorithm 2, [`gjk`]) or the hybrid (Algorithm 3,
 //!   [`hybrid`]), on the support maps of [`support`];
-//! - those shapes with walls: exact through the support point ([`smooth::wall_smooth`]).
+//! - those shapes with walls: exact through the support point ([`smooth::wall_smooth`]);
+//! - GJK particles (kernel + margin) with any support-map shape and facets: GJK on the kernels,
+//!   Eq. (30), EPA when the kernels overlap ([`sphero`], [`epa`]).
 
+pub mod epa;
 pub mod gjk;
 pub mod hybrid;
 pub mod pcn;
 pub mod smooth;
 mod sphere_sphere;
+pub mod sphero;
 mod stats;
 pub mod support;
 mod wall_sphere;
@@ -53,6 +57,8 @@ pub struct QueryStats {
     pub support_calls: u32,
     /// Whether GJK ran (the GJK algorithm, or the hybrid's fallback).
     pub used_gjk: bool,
+    /// Whether the kernels overlapped and EPA gave the depth (GJK particles).
+    pub used_epa: bool,
     /// Whether the search converged (false: the best estimate was used).
     pub converged: bool,
     /// Whether the normal was accepted at a kink minimum of the overlap (see
@@ -97,7 +103,7 @@ pub trait NarrowPhase<D: Dim> {
 /// as walls come first, as SudoDEM's `Ig2_Wall_*` functors expect.
 pub fn first_rank(k: ShapeKind) -> u8 {
     match k {
-        ShapeKind::Wall => 0,
+        ShapeKind::Wall | ShapeKind::Facet => 0,
         _ => 1,
     }
 }
@@ -105,7 +111,7 @@ pub fn first_rank(k: ShapeKind) -> u8 {
 impl NarrowPhase<D3> for Shape3 {
     #[inline]
     fn needs_pose(shape: &Self) -> bool {
-        shape.mass_properties().is_some()
+        shape.mass_properties().is_some() || matches!(shape, Shape3::Facet(_))
     }
     #[inline]
     fn pose(shape: &Self, state: &State<D3>) -> support::Pose {
@@ -130,6 +136,15 @@ impl NarrowPhase<D3> for Shape3 {
                 Some(pb) => (smooth::wall_smooth(w, &sa.pos, &pb), None),
                 None => (None, None),
             },
+            (Shape3::Facet(_), _) | (Shape3::GjkParticle(_), _) | (_, Shape3::GjkParticle(_)) => {
+                match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
+                    (Some(pa), Some(pb)) => {
+                        let (t, s) = sphero::sphero_pair(&pa, &pb, q.warm);
+                        (t, Some(s))
+                    }
+                    _ => (None, None),
+                }
+            }
             _ => match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                 (Some(pa), Some(pb)) => {
                     let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo);

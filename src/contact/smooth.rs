@@ -4,7 +4,7 @@
 
 use super::hybrid::{self, Algorithm};
 use super::pcn::Outcome;
-use super::support::Placed;
+use super::support::{Local, Placed};
 use super::{QueryStats, Touch};
 use crate::math::{Linear, Real, Vec3, D3};
 use crate::shape::Wall;
@@ -36,6 +36,7 @@ pub fn smooth_pair(
         iterations: out.iterations,
         support_calls: out.support_calls,
         used_gjk,
+        used_epa: false,
         converged: out.outcome != Outcome::Slow,
         kink: out.outcome == Outcome::Kink,
     };
@@ -74,6 +75,26 @@ pub fn wall_smooth(w: &Wall, pw: &Vec3, b: &Placed) -> Option<Touch<D3>> {
     let depth = (pw[k] - p[k]) * side;
     if !(depth > 0.0) {
         return None;
+    }
+    let mut p = p;
+    if let Local::Kernel(kern) = b.local {
+        // A flat face pressed on the wall: act at the centre of the pressure (the kernel's
+        // boundary points weighted by their penetration), not at whichever corner the support
+        // map picked (which would tip a cube resting on its face).
+        let (mut sum, mut wsum) = (Vec3::zeros(), 0.0);
+        kern.for_each_sample(|x| {
+            let x = b.origin + b.rot * x;
+            let wgt = (pw[k] - x[k]) * side + b.margin;
+            if wgt > 0.0 {
+                sum += x * wgt;
+                wsum += wgt;
+            }
+        });
+        if wsum > 0.0 {
+            let c = sum / wsum;
+            // Keep the depth; move the point within the wall's plane.
+            p = c - normal * (normal.dot(&(c - p)));
+        }
     }
     let point1 = p + normal * depth;
     Some(Touch { normal, depth, point1, point2: p, contact_point: (point1 + p) * 0.5, radii: [b.radius, b.radius] })

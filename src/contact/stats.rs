@@ -22,6 +22,8 @@ pub struct ContactStats {
     pub support_calls: u64,
     /// Queries where GJK ran (the hybrid's fallback, or the GJK algorithm).
     pub gjk: u64,
+    /// Queries where the kernels overlapped and EPA gave the depth (GJK particles).
+    pub epa: u64,
     /// Queries that did not converge (best estimate used).
     pub not_converged: u64,
     /// Queries that found a touching pair.
@@ -37,6 +39,7 @@ impl Default for ContactStats {
             iterations: 0,
             support_calls: 0,
             gjk: 0,
+            epa: 0,
             not_converged: 0,
             touching: 0,
             histogram: vec![0; HIST_BINS],
@@ -75,6 +78,7 @@ impl ContactStats {
         self.iterations += s.iterations as u64;
         self.support_calls += s.support_calls as u64;
         self.gjk += s.used_gjk as u64;
+        self.epa += s.used_epa as u64;
         self.not_converged += (!s.converged) as u64;
         self.touching += touching as u64;
         self.histogram[(s.iterations as usize).min(HIST_BINS - 1)] += 1;
@@ -87,6 +91,7 @@ struct Slot {
     iterations: AtomicU64,
     support_calls: AtomicU64,
     gjk: AtomicU64,
+    epa: AtomicU64,
     not_converged: AtomicU64,
     touching: AtomicU64,
     histogram: [AtomicU64; HIST_BINS],
@@ -99,6 +104,7 @@ impl Default for Slot {
             iterations: AtomicU64::new(0),
             support_calls: AtomicU64::new(0),
             gjk: AtomicU64::new(0),
+            epa: AtomicU64::new(0),
             not_converged: AtomicU64::new(0),
             touching: AtomicU64::new(0),
             histogram: std::array::from_fn(|_| AtomicU64::new(0)),
@@ -142,6 +148,7 @@ impl StatsSink {
         slot.iterations.fetch_add(s.iterations, Relaxed);
         slot.support_calls.fetch_add(s.support_calls, Relaxed);
         slot.gjk.fetch_add(s.gjk, Relaxed);
+        slot.epa.fetch_add(s.epa, Relaxed);
         slot.not_converged.fetch_add(s.not_converged, Relaxed);
         slot.touching.fetch_add(s.touching, Relaxed);
         for (h, &v) in slot.histogram.iter().zip(&s.histogram) {
@@ -163,6 +170,9 @@ impl StatsSink {
         if s.used_gjk {
             slot.gjk.fetch_add(1, Relaxed);
         }
+        if s.used_epa {
+            slot.epa.fetch_add(1, Relaxed);
+        }
         if !s.converged {
             slot.not_converged.fetch_add(1, Relaxed);
         }
@@ -180,6 +190,7 @@ impl StatsSink {
             t.iterations += s.iterations.load(Relaxed);
             t.support_calls += s.support_calls.load(Relaxed);
             t.gjk += s.gjk.load(Relaxed);
+            t.epa += s.epa.load(Relaxed);
             t.not_converged += s.not_converged.load(Relaxed);
             t.touching += s.touching.load(Relaxed);
             for (h, v) in t.histogram.iter_mut().zip(&s.histogram) {

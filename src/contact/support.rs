@@ -7,7 +7,7 @@
 //! `p(n) = T⁻¹ S(T n) + r` (Eq. 14).
 
 use crate::math::{Quat, Real, Vec3};
-use crate::shape::{PolySuperellipsoid, Shape3, Superellipsoid};
+use crate::shape::{Facet, GjkKernel, PolySuperellipsoid, Shape3, Superellipsoid};
 use nalgebra::Matrix3;
 
 /// The local shape of a [`Placed`] support map.
@@ -19,6 +19,10 @@ pub enum Local<'a> {
     Superellipsoid(&'a Superellipsoid),
     /// A poly-superellipsoid (Eqs. 7–8), support of Eqs. (24), (37).
     PolySuperellipsoid(&'a PolySuperellipsoid),
+    /// The kernel of a GJK particle (Eqs. 31–33, polyhedra); the particle adds its margin.
+    Kernel(&'a GjkKernel),
+    /// A triangular facet.
+    Triangle(&'a Facet),
 }
 
 /// A convex shape placed in the world: `p(n) = R S(Rᵀ n) + origin` (Eq. 14 with `R = T⁻¹`).
@@ -38,6 +42,10 @@ pub struct Placed<'a> {
     pub min_size: Real,
     /// Radius of the sphere of equal volume (the radius the rolling law sees).
     pub radius: Real,
+    /// Radius of the sphere swept over the kernel (Eq. 30): a GJK particle's margin (plus its
+    /// ball kernel's radius), a sphere's radius (its kernel is the centre), 0 for the others
+    /// (their kernel is the whole shape).
+    pub margin: Real,
 }
 
 /// World placement of a shape's geometric frame, computed once per body and step.
@@ -59,6 +67,9 @@ impl Pose {
     /// The placement of the shape frame of a body at `pos` (mass centre) with orientation `ori`
     /// (principal axes); the body frame itself for shapes without mass properties (spheres).
     pub fn of(shape: &Shape3, pos: &Vec3, ori: &Quat) -> Pose {
+        if let Shape3::Facet(_) = shape {
+            return Pose { origin: *pos, rot: *ori.to_rotation_matrix().matrix() };
+        }
         match shape.mass_properties() {
             Some(mp) => {
                 let (o, q) = mp.shape_pose(pos, ori);
@@ -70,13 +81,32 @@ impl Pose {
 }
 
 impl<'a> Placed<'a> {
-    /// World support point along `n` (non-zero).
+    /// World support point of the whole shape along `n` (non-zero): kernel plus margin.
     #[inline]
     pub fn support(&self, n: &Vec3) -> Vec3 {
         match self.local {
             Local::Ball(r) => self.origin + n * (r / n.norm()),
             Local::Superellipsoid(s) => self.origin + self.rot * s.support(&self.rot.tr_mul(n)),
             Local::PolySuperellipsoid(s) => self.origin + self.rot * s.support(&self.rot.tr_mul(n)),
+            Local::Kernel(_) | Local::Triangle(_) => {
+                let k = self.kernel_support(n);
+                if self.margin > 0.0 {
+                    k + n * (self.margin / n.norm())
+                } else {
+                    k
+                }
+            }
+        }
+    }
+
+    /// World support point of the kernel along `n` (the shape without its [`Placed::margin`]).
+    #[inline]
+    pub fn kernel_support(&self, n: &Vec3) -> Vec3 {
+        match self.local {
+            Local::Ball(_) => self.origin,
+            Local::Kernel(k) => self.origin + self.rot * k.support(&self.rot.tr_mul(n)),
+            Local::Triangle(f) => self.origin + self.rot * f.support(&self.rot.tr_mul(n)),
+            _ => self.support(n),
         }
     }
 
@@ -98,6 +128,7 @@ impl<'a> Placed<'a> {
                 bound: s.radius,
                 min_size: s.radius,
                 radius: s.radius,
+                margin: s.radius,
             }),
             Shape3::Superellipsoid(s) => Some(Placed {
                 local: Local::Superellipsoid(s),
@@ -107,6 +138,7 @@ impl<'a> Placed<'a> {
                 bound: s.bounding_radius_about_mass_centre(),
                 min_size: s.radii().min(),
                 radius: s.equivalent_radius(),
+                margin: 0.0,
             }),
             Shape3::PolySuperellipsoid(s) => Some(Placed {
                 local: Local::PolySuperellipsoid(s),
@@ -116,6 +148,27 @@ impl<'a> Placed<'a> {
                 bound: s.bounding_radius_about_mass_centre(),
                 min_size: s.radii_plus().min().min(s.radii_minus().min()),
                 radius: s.equivalent_radius(),
+                margin: 0.0,
+            }),
+            Shape3::GjkParticle(s) => Some(Placed {
+                local: Local::Kernel(s.kernel()),
+                origin: pose.origin,
+                rot: pose.rot,
+                centre: *pos,
+                bound: s.bounding_radius_about_mass_centre(),
+                min_size: s.equivalent_radius(),
+                radius: s.equivalent_radius(),
+                margin: s.margin() + s.kernel().round_radius(),
+            }),
+            Shape3::Facet(f) => Some(Placed {
+                local: Local::Triangle(f),
+                origin: pose.origin,
+                rot: pose.rot,
+                centre: *pos,
+                bound: f.bounding_radius(),
+                min_size: 0.0,
+                radius: f.bounding_radius(),
+                margin: 0.0,
             }),
             Shape3::Wall(_) => None,
         }

@@ -42,8 +42,15 @@ pub struct InteractionLoop {
 }
 
 /// Every shape kind, in index order.
-const KINDS: [ShapeKind; ShapeKind::COUNT] =
-    [ShapeKind::Sphere, ShapeKind::Disk, ShapeKind::Wall, ShapeKind::Superellipsoid, ShapeKind::PolySuperellipsoid];
+const KINDS: [ShapeKind; ShapeKind::COUNT] = [
+    ShapeKind::Sphere,
+    ShapeKind::Disk,
+    ShapeKind::Wall,
+    ShapeKind::Superellipsoid,
+    ShapeKind::PolySuperellipsoid,
+    ShapeKind::GjkParticle,
+    ShapeKind::Facet,
+];
 
 const PAR_MIN: usize = 512;
 
@@ -83,9 +90,15 @@ impl InteractionLoop {
 
     fn phys_for(&self, a: MaterialKind, b: MaterialKind) -> Option<PhysFunctor> {
         // The most specific functor first.
-        [PhysFunctor::RolFrict, PhysFunctor::PolySuperellipsoid, PhysFunctor::Superquadrics, PhysFunctor::Frict]
-            .into_iter()
-            .find(|p| self.phys_functors.contains(p) && p.accepts(a, b))
+        [
+            PhysFunctor::RolFrict,
+            PhysFunctor::PolySuperellipsoid,
+            PhysFunctor::Superquadrics,
+            PhysFunctor::GjkParticle,
+            PhysFunctor::Frict,
+        ]
+        .into_iter()
+        .find(|p| self.phys_functors.contains(p) && p.accepts(a, b))
     }
 
     /// Forget the functor check (the functors changed).
@@ -332,7 +345,7 @@ fn update_interaction<D: Dim>(
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
             i.contact.insert(Box::new(Contact {
-                phys: pf.make::<D>(m1, m2, t.radii, k1 == ShapeKind::Wall),
+                phys: pf.make::<D>(m1, m2, t.radii, matches!(k1, ShapeKind::Wall | ShapeKind::Facet)),
                 geom,
                 iter_made_real: iter,
             }))

@@ -32,6 +32,15 @@ pub enum GeomFunctor {
     PolySuperellipsoid(Algorithm),
     /// `Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom`.
     WallPolySuperellipsoid,
+    /// `Ig2_GJKParticle_GJKParticle_GJKParticleGeom`: a GJK particle with a GJK particle, a
+    /// sphere, a superellipsoid or a poly-superellipsoid (GJK on the kernels, Eq. 30).
+    GjkParticle,
+    /// `Ig2_Wall_GJKParticle_GJKParticleGeom`.
+    WallGjkParticle,
+    /// `Ig2_Facet_GJKParticle_GJKParticleGeom`.
+    FacetGjkParticle,
+    /// `Ig2_Facet_Sphere_ScGeom` (also `...ScGeom6D`).
+    FacetSphere,
 }
 
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
@@ -55,6 +64,14 @@ impl GeomFunctor {
                 smooth(a) && smooth(b) && (a == PolySuperellipsoid || b == PolySuperellipsoid)
             }
             GeomFunctor::WallPolySuperellipsoid => either(Wall, PolySuperellipsoid),
+            GeomFunctor::GjkParticle => {
+                (smooth(a) || a == GjkParticle)
+                    && (smooth(b) || b == GjkParticle)
+                    && (a == GjkParticle || b == GjkParticle)
+            }
+            GeomFunctor::WallGjkParticle => either(Wall, GjkParticle),
+            GeomFunctor::FacetGjkParticle => either(Facet, GjkParticle),
+            GeomFunctor::FacetSphere => either(Facet, Sphere),
         }
     }
     /// The algorithm of the iterative functors (hybrid for the others, unused).
@@ -75,6 +92,10 @@ impl GeomFunctor {
             GeomFunctor::WallSuperquadrics => "Ig2_Wall_Superquadrics_SuperquadricsGeom",
             GeomFunctor::PolySuperellipsoid(_) => "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom",
             GeomFunctor::WallPolySuperellipsoid => "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom",
+            GeomFunctor::GjkParticle => "Ig2_GJKParticle_GJKParticle_GJKParticleGeom",
+            GeomFunctor::WallGjkParticle => "Ig2_Wall_GJKParticle_GJKParticleGeom",
+            GeomFunctor::FacetGjkParticle => "Ig2_Facet_GJKParticle_GJKParticleGeom",
+            GeomFunctor::FacetSphere => "Ig2_Facet_Sphere_ScGeom",
         }
     }
     /// The functor a pair of kinds needs (for error messages).
@@ -88,6 +109,10 @@ impl GeomFunctor {
             GeomFunctor::Superquadrics(Algorithm::Hybrid),
             GeomFunctor::WallSuperquadrics,
             GeomFunctor::WallPolySuperellipsoid,
+            GeomFunctor::GjkParticle,
+            GeomFunctor::WallGjkParticle,
+            GeomFunctor::FacetGjkParticle,
+            GeomFunctor::FacetSphere,
         ];
         all.into_iter().find(|g| g.handles(a, b))
     }
@@ -106,6 +131,9 @@ pub enum PhysFunctor {
     /// means of the materials' Kn, Ks (any materials with explicit stiffnesses); against a wall,
     /// the wall's Kn, Ks and friction angle unmixed (as SudoDEM does for its walls).
     PolySuperellipsoid,
+    /// `Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys`: as [`PhysFunctor::PolySuperellipsoid`]
+    /// (walls and facets unmixed).
+    GjkParticle,
 }
 
 /// Harmonic mean 2ab/(a+b) (0 when both are 0): the stiffness of two springs in series, doubled.
@@ -126,6 +154,7 @@ impl PhysFunctor {
             PhysFunctor::RolFrict => "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
             PhysFunctor::Superquadrics => "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
             PhysFunctor::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
+            PhysFunctor::GjkParticle => "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys",
         }
     }
     /// Can it handle these two materials?
@@ -133,7 +162,7 @@ impl PhysFunctor {
         match self {
             PhysFunctor::Frict => true,
             PhysFunctor::RolFrict => a == MaterialKind::RolFrict && b == MaterialKind::RolFrict,
-            PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid => {
+            PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle => {
                 let k = |m: MaterialKind| m != MaterialKind::Frict;
                 k(a) && k(b)
             }
@@ -147,7 +176,7 @@ impl PhysFunctor {
         let tan_phi = f1.friction_angle.min(f2.friction_angle).tan();
         let betan = f1.betan.max(f2.betan);
         let betas = f1.betas.max(f2.betas);
-        if matches!(self, PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid) {
+        if matches!(self, PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle) {
             let ((kn1, ks1), (kn2, ks2)) = (m1.stiffness().unwrap_or((0.0, 0.0)), m2.stiffness().unwrap_or((0.0, 0.0)));
             return if wall_first {
                 ContactPhys::new(kn1, ks1, f1.friction_angle.tan(), betan, betas, None, radii)
@@ -198,6 +227,8 @@ pub enum LawFunctor {
     Superquadrics,
     /// `PolySuperellipsoidLaw`: the same law for poly-superellipsoids.
     PolySuperellipsoid,
+    /// `GJKParticleLaw`: the same law for GJK particles.
+    GjkParticle,
 }
 
 impl LawFunctor {
@@ -208,6 +239,7 @@ impl LawFunctor {
             LawFunctor::RollingResistance { .. } => "RollingResistanceLaw",
             LawFunctor::Superquadrics => "SuperquadricsLaw",
             LawFunctor::PolySuperellipsoid => "PolySuperellipsoidLaw",
+            LawFunctor::GjkParticle => "GJKParticleLaw",
         }
     }
     /// Whether the rolling/twisting moments are applied.

@@ -129,6 +129,8 @@ impl PyBody {
             crate::shape::ShapeKind::PolySuperellipsoid => {
                 Py::new(py, super::superquadrics::PyPolySuperellipsoid { body: owner })?.into_any()
             }
+            crate::shape::ShapeKind::GjkParticle => Py::new(py, super::gjk::PyGjkParticle { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Facet => Py::new(py, super::gjk::PyFacet { body: owner })?.into_any(),
         })
     }
     /// Material id in `O.materials`.

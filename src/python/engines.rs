@@ -225,6 +225,57 @@ functor_class!(
     ["traceEnergy"]
 );
 
+functor_class!(
+    Bo1GjkParticleAabb,
+    "Bo1_GJKParticle_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound::GjkParticle },
+    []
+);
+functor_class!(Bo1FacetAabb, "Bo1_Facet_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Facet }, []);
+functor_class!(
+    Ig2GjkParticle,
+    "Ig2_GJKParticle_GJKParticle_GJKParticleGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::GjkParticle) },
+    []
+);
+functor_class!(
+    Ig2WallGjkParticle,
+    "Ig2_Wall_GJKParticle_GJKParticleGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallGjkParticle) },
+    []
+);
+functor_class!(
+    Ig2FacetGjkParticle,
+    "Ig2_Facet_GJKParticle_GJKParticleGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FacetGjkParticle) },
+    []
+);
+functor_class!(
+    Ig2FacetSphere,
+    "Ig2_Facet_Sphere_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FacetSphere) },
+    ["shrinkFactor"]
+);
+functor_class!(
+    Ip2GjkParticle,
+    "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::GjkParticle },
+    []
+);
+functor_class!(
+    GjkParticleLawPy,
+    "GJKParticleLaw",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::GjkParticle) },
+    ["traceEnergy"]
+);
+
 /// Geometry functors of smooth superquadrics with a choice of algorithm.
 macro_rules! iterative_geom_class {
     ($rs:ident, $pyname:literal, $variant:ident, $doc:literal) => {

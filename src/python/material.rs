@@ -43,6 +43,11 @@ pub struct PySuperquadricsMat;
 #[pyclass(name = "PolySuperellipsoidMat", module = "sudodem._core", extends = PyMaterial)]
 pub struct PyPolySuperellipsoidMat;
 
+/// `GJKParticleMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
+/// linear contact stiffnesses for GJK particles (polyhedra, cones, cylinders, cuboids).
+#[pyclass(name = "GJKParticleMat", module = "sudodem._core", extends = PyMaterial)]
+pub struct PyGjkParticleMat;
+
 const FRICT_ATTRS: &[&str] = &["young", "poisson", "frictionAngle", "density", "betan", "betas"];
 const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
 const KNKS_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "betas"];
@@ -52,7 +57,7 @@ fn attrs_of(m: &Material) -> Vec<&'static str> {
     match m {
         Material::Frict(_) => FRICT_ATTRS.to_vec(),
         Material::RolFrict(_) => FRICT_ATTRS.iter().chain(ROL_ATTRS).copied().collect(),
-        Material::Superquadrics(_) | Material::PolySuperellipsoid(_) => KNKS_ATTRS.to_vec(),
+        Material::Superquadrics(_) | Material::PolySuperellipsoid(_) | Material::GjkParticle(_) => KNKS_ATTRS.to_vec(),
     }
 }
 
@@ -75,7 +80,7 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
                 "etaTwist" => r.eta_twist,
                 _ => return None,
             },
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) => match name {
+            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => match name {
                 "Kn" => k.kn,
                 "Ks" => k.ks,
                 _ => return None,
@@ -87,7 +92,7 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
 }
 
 fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
-    if let Material::Superquadrics(k) | Material::PolySuperellipsoid(k) = m {
+    if let Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) = m {
         match name {
             "Kn" => k.kn = v,
             "Ks" => k.ks = v,
@@ -138,7 +143,7 @@ fn from_kwargs(mut m: Material, kwargs: Option<&Bound<'_, PyDict>>, class: &str)
                 continue;
             }
             if matches!(name.as_str(), "IsSplitable" | "strength")
-                && matches!(m, Material::Superquadrics(_) | Material::PolySuperellipsoid(_))
+                && matches!(m, Material::Superquadrics(_) | Material::PolySuperellipsoid(_) | Material::GjkParticle(_))
             {
                 continue; // accepted for SudoDEM scripts; unused there too
             }
@@ -202,6 +207,17 @@ impl PyPolySuperellipsoidMat {
     }
 }
 
+#[pymethods]
+impl PyGjkParticleMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) = from_kwargs(Material::GjkParticle(KnKsMat::default()), kwargs, "GJKParticleMat")?;
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PyGjkParticleMat))
+    }
+}
+
 impl PyMaterial {
     /// Run `f` on the material data (locking the scene for attached materials).
     pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>) -> PyResult<R> {
@@ -238,6 +254,9 @@ impl PyMaterial {
             }
             Material::PolySuperellipsoid(_) => {
                 Py::new(py, PyClassInitializer::from(base).add_subclass(PyPolySuperellipsoidMat))?.into_any()
+            }
+            Material::GjkParticle(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PyGjkParticleMat))?.into_any()
             }
         })
     }

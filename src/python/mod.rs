@@ -2,6 +2,7 @@
 
 pub mod body;
 pub mod engines;
+pub mod gjk;
 pub mod handle;
 pub mod material;
 pub mod omega;
@@ -35,9 +36,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<material::PyRolFrictMat>()?;
     m.add_class::<material::PySuperquadricsMat>()?;
     m.add_class::<material::PyPolySuperellipsoidMat>()?;
+    m.add_class::<material::PyGjkParticleMat>()?;
     m.add_class::<superquadrics::PySuperquadrics>()?;
     m.add_class::<superquadrics::PyPolySuperellipsoid>()?;
     m.add_class::<superquadrics::PyContactGeometry>()?;
+    m.add_class::<gjk::PyGjkParticle>()?;
+    m.add_class::<gjk::PyFacet>()?;
     m.add_class::<Bo1SuperquadricsAabb>()?;
     m.add_class::<Bo1PolySuperellipsoidAabb>()?;
     m.add_class::<Ig2Superquadrics>()?;
@@ -48,6 +52,14 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Ip2PolySuperellipsoid>()?;
     m.add_class::<SuperquadricsLawPy>()?;
     m.add_class::<PolySuperellipsoidLawPy>()?;
+    m.add_class::<Bo1GjkParticleAabb>()?;
+    m.add_class::<Bo1FacetAabb>()?;
+    m.add_class::<Ig2GjkParticle>()?;
+    m.add_class::<Ig2WallGjkParticle>()?;
+    m.add_class::<Ig2FacetGjkParticle>()?;
+    m.add_class::<Ig2FacetSphere>()?;
+    m.add_class::<Ip2GjkParticle>()?;
+    m.add_class::<GjkParticleLawPy>()?;
     m.add_class::<PyFunctor>()?;
     m.add_class::<PyBoundFunctor>()?;
     m.add_class::<PyGeomFunctor>()?;
@@ -72,6 +84,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyNewton>()?;
     m.add_class::<PyPyRunner>()?;
     m.add_function(wrap_pyfunction!(omega::_sphere, m)?)?;
+    m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
+    m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_disk, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_wall, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_unbalanced_force, m)?)?;

@@ -35,7 +35,7 @@ impl As3 for Body<D2> {
 }
 
 /// A copy of a 3D body's shape and state.
-fn body3(b: &PyBody, py: Python<'_>) -> PyResult<(Shape3, State<D3>)> {
+pub(crate) fn body3(b: &PyBody, py: Python<'_>) -> PyResult<(Shape3, State<D3>)> {
     body_do!(b, py, body, D => {
         let b3 = As3::as3(&*body).ok_or_else(|| PyTypeError::new_err("a 3D body is needed"))?;
         Ok::<_, PyErr>((b3.shape.clone(), b3.state.clone()))
@@ -316,6 +316,8 @@ pub struct PyContactGeometry {
     pub supportCalls: u32,
     /// Whether GJK ran.
     pub usedGJK: bool,
+    /// Whether the kernels overlapped and EPA gave the depth (GJK particles).
+    pub usedEPA: bool,
     /// Whether the search converged.
     pub converged: bool,
 }
@@ -375,6 +377,7 @@ pub fn _contact(
     d.set_item("iterations", st.iterations)?;
     d.set_item("supportCalls", st.support_calls)?;
     d.set_item("usedGJK", st.used_gjk)?;
+    d.set_item("usedEPA", st.used_epa)?;
     d.set_item("converged", st.converged)?;
     let v3 = |v: Vec3| Vector3::from_arr(v.into());
     let g = t.map(|t| PyContactGeometry {
@@ -387,6 +390,7 @@ pub fn _contact(
         iterations: st.iterations,
         supportCalls: st.support_calls,
         usedGJK: st.used_gjk,
+        usedEPA: st.used_epa,
         converged: st.converged,
     });
     Ok((g, d.unbind()))
@@ -431,6 +435,8 @@ pub fn _contact_stats(py: Python<'_>, dim: usize, reset: bool) -> PyResult<Py<Py
     d.set_item("supportCalls", st.support_calls)?;
     d.set_item("gjk", st.gjk)?;
     d.set_item("gjkFraction", if st.calls > 0 { st.gjk as f64 / st.calls as f64 } else { 0.0 })?;
+    d.set_item("epa", st.epa)?;
+    d.set_item("epaFraction", if st.calls > 0 { st.epa as f64 / st.calls as f64 } else { 0.0 })?;
     d.set_item("notConverged", st.not_converged)?;
     d.set_item("histogram", st.histogram.clone())?;
     Ok(d.unbind())

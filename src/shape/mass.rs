@@ -156,6 +156,18 @@ impl MassProperties {
         MassProperties { volume, centre, inertia, principal_moments, rotation }
     }
 
+    /// Mass properties of a shape whose frame is already its principal frame (mass centre at the
+    /// origin, principal axes along the frame axes) with the given volume and principal moments.
+    pub fn principal(volume: Real, principal_moments: Vec3) -> Self {
+        MassProperties {
+            volume,
+            centre: Vec3::zeros(),
+            inertia: Matrix3::from_diagonal(&principal_moments),
+            principal_moments,
+            rotation: Quat::identity(),
+        }
+    }
+
     /// Mass for the given density.
     pub fn mass(&self, density: Real) -> Real {
         self.volume * density

@@ -2,14 +2,26 @@
 //! ([`Shape3`], [`Shape2`]), the [`ShapeKind`] tag used by the functor dispatch, and the
 //! [`ShapeSet`] trait the generic engine uses.
 
+mod cone;
+mod cuboid;
+mod cylinder;
+mod facet;
+mod gjk_particle;
 pub mod mass;
 mod poly_superellipsoid;
+pub mod polyhedron;
 mod sphere;
 mod superellipsoid;
 mod wall;
 
+pub use cone::Cone;
+pub use cuboid::Cuboid;
+pub use cylinder::Cylinder;
+pub use facet::Facet;
+pub use gjk_particle::{GjkKernel, GjkParticle};
 pub use mass::MassProperties;
 pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
+pub use polyhedron::ConvexPolyhedron;
 pub use sphere::Sphere;
 pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
 pub use wall::Wall;
@@ -32,6 +44,10 @@ pub enum ShapeKind {
     Superellipsoid,
     /// A poly-superellipsoid (3D).
     PolySuperellipsoid,
+    /// A GJK particle: polyhedron, cone, cylinder, cuboid or ball kernel with a margin (3D).
+    GjkParticle,
+    /// A triangular facet (3D boundary).
+    Facet,
 }
 
 impl ShapeKind {
@@ -43,10 +59,12 @@ impl ShapeKind {
             ShapeKind::Wall => "Wall",
             ShapeKind::Superellipsoid => "Superquadrics",
             ShapeKind::PolySuperellipsoid => "PolySuperellipsoid",
+            ShapeKind::GjkParticle => "GJKParticle",
+            ShapeKind::Facet => "Facet",
         }
     }
     /// Number of kinds (for per-kind-pair tables).
-    pub const COUNT: usize = 5;
+    pub const COUNT: usize = 7;
     /// Dense index in `0..COUNT`.
     pub fn index(self) -> usize {
         self as usize
@@ -85,6 +103,22 @@ pub enum Shape3 {
     Superellipsoid(Box<Superellipsoid>),
     /// Poly-superellipsoid (Eqs. 7–8); boxed like the superellipsoid.
     PolySuperellipsoid(Box<PolySuperellipsoid>),
+    /// GJK particle (Section 5): a convex kernel swept by a margin sphere.
+    GjkParticle(Box<GjkParticle>),
+    /// Triangular facet (a fixed boundary).
+    Facet(Box<Facet>),
+}
+
+impl From<GjkParticle> for Shape3 {
+    fn from(s: GjkParticle) -> Self {
+        Shape3::GjkParticle(Box::new(s))
+    }
+}
+
+impl From<Facet> for Shape3 {
+    fn from(s: Facet) -> Self {
+        Shape3::Facet(Box::new(s))
+    }
 }
 
 impl From<Superellipsoid> for Shape3 {
@@ -105,6 +139,7 @@ impl Shape3 {
         match self {
             Shape3::Superellipsoid(s) => Some(s.mass_properties()),
             Shape3::PolySuperellipsoid(s) => Some(s.mass_properties()),
+            Shape3::GjkParticle(s) => Some(s.mass_properties()),
             _ => None,
         }
     }
@@ -126,6 +161,8 @@ impl ShapeSet<D3> for Shape3 {
             Shape3::Wall(_) => ShapeKind::Wall,
             Shape3::Superellipsoid(_) => ShapeKind::Superellipsoid,
             Shape3::PolySuperellipsoid(_) => ShapeKind::PolySuperellipsoid,
+            Shape3::GjkParticle(_) => ShapeKind::GjkParticle,
+            Shape3::Facet(_) => ShapeKind::Facet,
         }
     }
     fn aabb(&self, pos: &<D3 as Dim>::V, ori: &<D3 as Dim>::R) -> Aabb<D3> {
@@ -140,6 +177,11 @@ impl ShapeSet<D3> for Shape3 {
                 let (p, q) = s.mass_properties().shape_pose(pos, ori);
                 s.aabb(&p, &q)
             }
+            Shape3::GjkParticle(s) => {
+                let (p, q) = s.mass_properties().shape_pose(pos, ori);
+                s.aabb(&p, &q)
+            }
+            Shape3::Facet(f) => f.aabb(pos, ori),
         }
     }
     fn color(&self) -> [Real; 3] {
@@ -148,6 +190,8 @@ impl ShapeSet<D3> for Shape3 {
             Shape3::Sphere(s) => s.color,
             Shape3::Superellipsoid(s) => s.color,
             Shape3::PolySuperellipsoid(s) => s.color,
+            Shape3::GjkParticle(s) => s.color,
+            Shape3::Facet(s) => s.color,
         }
     }
     fn set_color(&mut self, c: [Real; 3]) {
@@ -156,6 +200,8 @@ impl ShapeSet<D3> for Shape3 {
             Shape3::Sphere(s) => s.color = c,
             Shape3::Superellipsoid(s) => s.color = c,
             Shape3::PolySuperellipsoid(s) => s.color = c,
+            Shape3::GjkParticle(s) => s.color = c,
+            Shape3::Facet(s) => s.color = c,
         }
     }
     fn radius(&self) -> Option<Real> {
@@ -164,12 +210,15 @@ impl ShapeSet<D3> for Shape3 {
             Shape3::Sphere(s) => Some(s.radius),
             Shape3::Superellipsoid(s) => Some(s.equivalent_radius()),
             Shape3::PolySuperellipsoid(s) => Some(s.equivalent_radius()),
+            Shape3::GjkParticle(s) => Some(s.equivalent_radius()),
+            Shape3::Facet(f) => Some(f.bounding_radius()),
         }
     }
     fn bounding_radius(&self) -> Option<Real> {
         match self {
             Shape3::Superellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
             Shape3::PolySuperellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
+            Shape3::GjkParticle(s) => Some(s.bounding_radius_about_mass_centre()),
             _ => self.radius(),
         }
     }

@@ -1,0 +1,143 @@
+# Section 7.1 of the SudoDEM paper ("Test of the friction law", Fig. 19): a 10 mm cube released
+# on a slope of 30, 45 and 60 degrees, with contact viscous damping betad = 0 and 0.5.
+#   python examples/cube_sliding.py [outdir]        (default examples/output/cube_sliding)
+# As SudoDEM's cubesliding.py, the slope is a horizontal wall and gravity is tilted by the slope
+# angle: g = (g sin(theta), 0, -g cos(theta)), g = 9.8. Cube: GJKCuboid, rho = 2650,
+# kn = ks = 1e5 N/m, mu = 1 (critical angle 45 deg), dt = 1e-6 s, 10 ms (10^4 steps) per run; the
+# velocity along the slope (x) is sampled every 100 steps by a PyRunner.
+#
+# GJK dimensions are the kernel's (the particle is larger by the margin on every side; the mass
+# is the kernel's), so the kernel half-length is 0.005 - margin for an outer size of 10 mm. The
+# margin is small (0.01 mm): with mu = 1 a cube is at its tipping limit (steady sliding needs the
+# centre of pressure at mu*h = h from the face centre), and the flat part of a rounded face only
+# reaches h - margin, so a rounded cube carries a net tipping moment of about N * margin.
+#
+# Writes <outdir>/velocity.txt (t and v_x of the six runs) and, if matplotlib is installed,
+# <outdir>/velocity.png (two panels as Fig. 19: (a) 60 deg with the analytic line
+# v = g (sin(theta) - mu cos(theta)) t, (b) 30 and 45 deg). Prints the measured accelerations.
+import math
+import os
+import sys
+import time
+
+from sudodem import (
+    O, utils, GJKCuboid, GJKParticleMat, PyRunner,
+    ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
+    Bo1_GJKParticle_Aabb, Bo1_Wall_Aabb, Ig2_Wall_GJKParticle_GJKParticleGeom,
+    Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys, GJKParticleLaw,
+)
+
+here = os.path.dirname(os.path.abspath(__file__))
+out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "output", "cube_sliding")
+os.makedirs(out, exist_ok=True)
+
+g, mu, k, dt, n_steps, every = 9.8, 1.0, 1e5, 1e-6, 10000, 100
+margin = 1e-5
+half = 0.005 - margin
+cases = [(theta, beta) for theta in (30, 45, 60) for beta in (0.0, 0.5)]
+
+
+def run(theta_deg, beta):
+    O.reset()
+    th = math.radians(theta_deg)
+    kw = dict(Kn=k, Ks=k, frictionAngle=math.atan(mu), density=2650, betan=beta, betas=beta)
+    wall_mat = GJKParticleMat(**kw)  # a wall's material is used as is (not mixed)
+    cube_mat = GJKParticleMat(**kw)
+    O.materials.append(wall_mat)
+    O.materials.append(cube_mat)
+    O.bodies.append(utils.wall(0, axis=2, sense=1, material=wall_mat))
+    cube = GJKCuboid([half] * 3, margin, cube_mat)
+    O.bodies.append(cube)
+    # face down at the static normal overlap m g cos(theta) / kn, at rest
+    cube.state.pos = (0.0, 0.0, half + margin - cube.state.mass * g * math.cos(th) / k)
+    rows = []
+
+    def record():
+        s = cube.state
+        rows.append((O.time, s.vel[0], s.pos[0], abs(s.ori.toAxisAngle()[1]), s.angVel.norm()))
+
+    O.engines = [
+        # First in the loop: at iteration N it sees the state after N steps, at O.time = N dt.
+        PyRunner(command=record, iterPeriod=every, initRun=True),
+        ForceResetter(),
+        InsertionSortCollider([Bo1_GJKParticle_Aabb(), Bo1_Wall_Aabb()], verletDist=0.001),
+        InteractionLoop([Ig2_Wall_GJKParticle_GJKParticleGeom()],
+                        [Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys()], [GJKParticleLaw()]),
+        NewtonIntegrator(damping=0.0, gravity=(g * math.sin(th), 0, -g * math.cos(th)), isSuperquadrics=4),
+    ]
+    O.dt = dt
+    O.run(n_steps, True)
+    record()  # the state after the last step (t = 10 ms)
+    return rows, cube.state.mass
+
+
+def slope(rows, t0):
+    """Least-squares slope of v(t) over t >= t0."""
+    pts = [(t, v) for t, v, *_ in rows if t >= t0 - 1e-12]
+    n = len(pts)
+    mt = sum(t for t, _ in pts) / n
+    mv = sum(v for _, v in pts) / n
+    return sum((t - mt) * (v - mv) for t, v in pts) / sum((t - mt) ** 2 for t, _ in pts)
+
+
+t_start = time.time()
+results = {}
+for theta, beta in cases:
+    results[(theta, beta)] = run(theta, beta)
+elapsed = time.time() - t_start
+
+print("cube sliding (Section 7.1): %d runs of %d steps in %.2f s" % (len(cases), n_steps, elapsed))
+print("%5s %4s %12s %12s %12s %11s %11s %10s %10s" % ("theta", "bd", "a[1-10ms]", "a[5-10ms]", "a_analytic",
+                                                        "v_end", "x_end", "tilt_max", "|w|_max"))
+for (theta, beta), (rows, mass) in results.items():
+    th = math.radians(theta)
+    a_th = g * (math.sin(th) - mu * math.cos(th))
+    print("%5d %4.1f %12.4f %12.4f %12.4f %11.3e %11.3e %10.2e %10.3f" % (
+        theta, beta, slope(rows, 1e-3), slope(rows, 5e-3), a_th if a_th > 0 else 0.0, rows[-1][1],
+        rows[-1][2] - rows[0][2], max(r[3] for r in rows), max(r[4] for r in rows)))
+th60 = math.radians(60)
+a60 = g * (math.sin(th60) - mu * math.cos(th60))
+for beta in (0.0, 0.5):
+    rows = results[(60, beta)][0]
+    print("60 deg, betad = %.1f: a = %.4f m/s^2 (fit over 1-10 ms), %.4f (5-10 ms); analytic %.4f: %+.2f %% / %+.2f %%" % (
+        beta, slope(rows, 1e-3), slope(rows, 5e-3), a60, 100 * (slope(rows, 1e-3) / a60 - 1),
+        100 * (slope(rows, 5e-3) / a60 - 1)))
+
+txt = os.path.join(out, "velocity.txt")
+with open(txt, "w") as f:
+    f.write("# cube on a slope (Section 7.1, Fig. 19): velocity along the slope [m/s] against time [s]\n")
+    f.write("# t " + " ".join("v_theta%d_bd%.1f" % c for c in cases) + "\n")
+    for i in range(len(results[cases[0]][0])):
+        f.write("%.6e " % results[cases[0]][0][i][0] + " ".join("%.9e" % results[c][0][i][1] for c in cases) + "\n")
+print("wrote", txt)
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    print("matplotlib is not installed: no velocity.png (pip install matplotlib); the curves are in", txt)
+else:
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    style = {0.0: "-", 0.5: "--"}
+    for beta in (0.0, 0.5):
+        rows = results[(60, beta)][0]
+        ax1.plot([1e3 * r[0] for r in rows], [r[1] for r in rows], style[beta], marker="o", ms=2,
+                 label=r"$\theta=60^\circ$, $\beta_d=%g$" % beta)
+    ax1.plot([0, 10], [0, a60 * 0.01], "k:", label=r"analytic $g(\sin\theta-\mu\cos\theta)\,t$")
+    ax1.set_title(r"(a) $\theta > \theta_c$")
+    for theta, color in ((30, "C2"), (45, "C3")):
+        for beta in (0.0, 0.5):
+            rows = results[(theta, beta)][0]
+            ax2.plot([1e3 * r[0] for r in rows], [r[1] for r in rows], style[beta], color=color, marker="o", ms=2,
+                     label=r"$\theta=%d^\circ$, $\beta_d=%g$" % (theta, beta))
+    ax2.axhline(0, color="k", lw=0.5)
+    ax2.set_title(r"(b) $\theta \leq \theta_c$")
+    for ax in (ax1, ax2):
+        ax.set_xlabel("t [ms]")
+        ax.set_ylabel("velocity along the slope [m/s]")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    png = os.path.join(out, "velocity.png")
+    fig.savefig(png, dpi=120)
+    print("wrote", png)

@@ -1,0 +1,119 @@
+"""GJK particles (SudoDEM's ``sudodem._gjkparticle_utils``): convex polyhedra, cones, cylinders,
+cuboids and balls, each a kernel swept by a sphere of radius ``margin`` (Section 5 of the paper).
+
+Each constructor returns a Body (not yet in ``O.bodies``) whose ``state.pos`` is the kernel's mass
+centre and ``state.ori`` the orientation of its principal axes; mass = density × kernel volume
+(the margin is a thin contact skin and does not count in the mass). Dimensions are those of the
+kernel: the particle is larger by ``margin`` on every side. ``rotate=True`` draws the orientation
+uniformly on SO(3) from the generator of :mod:`sudodem._superquadrics_utils` (seed it with
+``setSeed``); random polyhedra use the same generator.
+"""
+import math as _math
+
+from . import _core
+from ._superquadrics_utils import _rng, randomOrientation, setSeed  # noqa: F401
+
+__all__ = ["GJKSphere", "GJKPolyhedron", "GJKCone", "GJKCylinder", "GJKCuboid", "NewGJKParticle",
+           "NewGJKParticle2", "randomPolyhedronVertices", "setSeed"]
+
+_SHAPE_TYPES = {0: "sphere", 1: "polyhedron", 2: "cone", 3: "cylinder", 4: "cuboid"}
+
+
+def _material(mat):
+    from . import O
+    from ._common import resolve_material
+    return resolve_material(O, mat)
+
+
+def _check_bool(name, v):
+    if not isinstance(v, (bool, int)):
+        raise TypeError(f"{name} must be a bool, got {type(v).__name__}")
+
+
+def _vec3(name, v):
+    try:
+        e = [float(x) for x in v]
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of 3 numbers") from None
+    if len(e) != 3:
+        raise ValueError(f"{name} has {len(e)} values: must be 3")
+    return e
+
+
+def randomPolyhedronVertices(k=8, extent=(1.0, 1.0, 1.0), rng=None):
+    """``k`` points uniform on the unit sphere (normalised Gaussian triples), scaled per axis by
+    ``extent``: the vertices of a random convex polyhedron as in Section 7.5 of the paper."""
+    if int(k) != k or k < 4:
+        raise ValueError(f"k = {k} is out of range: a polyhedron needs at least 4 vertices")
+    r = rng or _rng
+    e = _vec3("extent", extent)
+    pts = []
+    while len(pts) < k:
+        x, y, z = r.gauss(0.0, 1.0), r.gauss(0.0, 1.0), r.gauss(0.0, 1.0)
+        n = _math.sqrt(x * x + y * y + z * z)
+        if n > 1e-12:
+            pts.append((e[0] * x / n, e[1] * y / n, e[2] * z / n))
+    return pts
+
+
+def GJKSphere(radius, margin, mat, color=None):
+    """A ball kernel of ``radius`` swept by ``margin`` (outer radius ``radius + margin``)."""
+    return _core._gjk_particle("sphere", _material(mat), margin=margin, radius=radius, color=color)
+
+
+def GJKPolyhedron(vertices, extent, margin, mat, rotate=False, k=8, color=None):
+    """The convex hull of ``vertices`` (world coordinates; the body goes to the hull's mass
+    centre) swept by ``margin``. Empty ``vertices``: a random convex polyhedron, the hull of ``k``
+    random points on the unit sphere scaled per axis by ``extent``."""
+    _check_bool("rotate", rotate)
+    if vertices is None or len(vertices) == 0:
+        vertices = randomPolyhedronVertices(k, extent)
+    v = [_vec3(f"vertices[{i}]", p) for i, p in enumerate(vertices)]
+    ori = randomOrientation() if rotate else None
+    return _core._gjk_particle("polyhedron", _material(mat), margin=margin, vertices=v, ori=ori, color=color)
+
+
+def GJKCone(radius, height, margin, mat, rotate=False, color=None):
+    """A cone of base ``radius`` and ``height`` (axis = local z; mass centre h/4 above the base, Eq. 31)."""
+    _check_bool("rotate", rotate)
+    ori = randomOrientation() if rotate else None
+    return _core._gjk_particle("cone", _material(mat), margin=margin, radius=radius, height=height, ori=ori,
+                               color=color)
+
+
+def GJKCylinder(radius, height, margin, mat, rotate=False, color=None):
+    """A cylinder of ``radius`` and ``height`` (axis = local z, Eq. 32)."""
+    _check_bool("rotate", rotate)
+    ori = randomOrientation() if rotate else None
+    return _core._gjk_particle("cylinder", _material(mat), margin=margin, radius=radius, height=height, ori=ori,
+                               color=color)
+
+
+def GJKCuboid(extent, margin, mat, rotate=False, color=None):
+    """A cuboid of half-lengths ``extent`` (Eq. 33)."""
+    _check_bool("rotate", rotate)
+    ori = randomOrientation() if rotate else None
+    return _core._gjk_particle("cuboid", _material(mat), margin=margin, extent=_vec3("extent", extent), ori=ori,
+                               color=color)
+
+
+def NewGJKParticle2(V, shapeType, radius, margin, height, mat, rotate=False):
+    """SudoDEM's generic constructor: ``shapeType`` 0 sphere, 1 polyhedron (``V`` = vertices, or
+    empty for a random one), 2 cone, 3 cylinder, 4 cuboid (``V`` = extent)."""
+    kind = _SHAPE_TYPES.get(shapeType)
+    if kind is None:
+        raise ValueError(f"shapeType = {shapeType} is out of range: must be 0..4 (sphere, polyhedron, cone, cylinder, cuboid)")
+    if kind == "sphere":
+        return GJKSphere(radius, margin, mat)
+    if kind == "polyhedron":
+        return GJKPolyhedron(V, (radius, radius, radius), margin, mat, rotate)
+    if kind == "cone":
+        return GJKCone(radius, height, margin, mat, rotate)
+    if kind == "cylinder":
+        return GJKCylinder(radius, height, margin, mat, rotate)
+    return GJKCuboid(V, margin, mat, rotate)
+
+
+def NewGJKParticle(V, shapeType, radius, height, mat, rotate=False):
+    """As :func:`NewGJKParticle2` with no margin."""
+    return NewGJKParticle2(V, shapeType, radius, 0.0, height, mat, rotate)

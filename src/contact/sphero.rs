@@ -1,0 +1,98 @@
+//! Contacts of sphero-shapes (Section 5 of the paper): GJK particles (polyhedra, cones,
+//! cylinders, cuboids, balls, each a kernel swept by a margin sphere), with each other, with
+//! spheres, superellipsoids and poly-superellipsoids (kernels without margin), and with facets.
+//!
+//! GJK (Algorithm 2) gives the distance `d_AB` of the kernels, warm-started from the previous
+//! contact normal; the shapes touch when `d_AB < δA + δB`, with depth `δA + δB − d_AB` (Eq. 30)
+//! and normal along the kernels' closest points. When the kernels themselves overlap (heavy
+//! loading, or a kernel without margin), GJK cannot give a depth: the expanding polytope
+//! algorithm ([`epa`](super::epa)) finds the kernels' penetration depth and normal instead, and
+//! the depth is that plus `δA + δB`. A facet is two-sided and has no volume: a kernel through its
+//! plane is pushed back to the side of the particle's centre, along the facet normal.
+
+use super::epa::{epa_penetration, EpaSettings};
+use super::gjk::{gjk_distance, GjkSettings, GjkStatus};
+use super::support::{Local, Placed};
+use super::{QueryStats, Touch};
+use crate::math::{Vec3, D3};
+
+/// Contact of two placed sphero-shapes (A is body 1; a facet is always A). `warm` is the normal
+/// of the previous step (from A to B); without it GJK starts from the line of centres.
+pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch<D3>>, QueryStats) {
+    let c0 = match warm {
+        Some(n) if n.norm_squared() > 0.5 => *n,
+        _ => {
+            let d = b.centre - a.centre;
+            let l = d.norm();
+            if l > 0.0 {
+                d / l
+            } else {
+                Vec3::z()
+            }
+        }
+    };
+    let (ma, mb) = (a.margin, b.margin);
+    let scale = a.bound + b.bound;
+    let set = GjkSettings { rel_tol: 1e-12, separation: ma + mb, abs_tol: 1e-12 * scale, max_iterations: 128 };
+    let sa = |n: &Vec3| a.kernel_support(n);
+    let sb = |n: &Vec3| b.kernel_support(n);
+    let g = gjk_distance(sa, sb, &-c0, &set);
+    let mut stats = QueryStats {
+        iterations: g.iterations,
+        support_calls: 2 * g.iterations,
+        used_gjk: true,
+        used_epa: false,
+        converged: g.status != GjkStatus::MaxIterations,
+        kink: false,
+    };
+    let touch = |c: Vec3, point1: Vec3, point2: Vec3| -> Option<Touch<D3>> {
+        let depth = (point1 - point2).dot(&c);
+        if !(depth > 0.0) || !c.iter().all(|x| x.is_finite()) || !depth.is_finite() {
+            return None;
+        }
+        Some(Touch {
+            normal: c,
+            depth,
+            point1,
+            point2,
+            contact_point: (point1 + point2) * 0.5,
+            radii: [a.radius, b.radius],
+        })
+    };
+    match g.status {
+        GjkStatus::Separated => (None, stats),
+        GjkStatus::Converged | GjkStatus::MaxIterations if g.distance > set.abs_tol => {
+            if g.distance >= ma + mb {
+                return (None, stats);
+            }
+            let c = -g.v / g.v.norm();
+            (touch(c, g.pa + c * ma, g.pb - c * mb), stats)
+        }
+        _ => {
+            // The kernels overlap.
+            if let Local::Triangle(f) = a.local {
+                let nf = a.rot * f.normal();
+                let c = if (b.centre - a.origin).dot(&nf) >= 0.0 { nf } else { -nf };
+                stats.support_calls += 1;
+                let pk = b.kernel_support(&-c);
+                let point2 = pk - c * mb;
+                let depth = (a.origin - pk).dot(&c) + mb;
+                return (touch(c, point2 + c * depth, point2), stats);
+            }
+            stats.used_epa = true;
+            let set = EpaSettings { rel_tol: 1e-10, abs_tol: 1e-13 * scale, max_iterations: 128, max_faces: 512 };
+            let c = match epa_penetration(sa, sb, &c0, &set) {
+                Some(e) => {
+                    stats.iterations += e.iterations;
+                    stats.support_calls += e.support_calls;
+                    stats.converged &= e.converged;
+                    e.normal
+                }
+                // Round-off: the kernels touch at a point; the previous normal is as good as any.
+                None => c0,
+            };
+            stats.support_calls += 2;
+            (touch(c, sa(&c) + c * ma, sb(&-c) - c * mb), stats)
+        }
+    }
+}
