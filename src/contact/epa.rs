@@ -72,7 +72,7 @@ pub struct EpaSettings {
 
 impl Default for EpaSettings {
     fn default() -> Self {
-        EpaSettings { rel_tol: 1e-10, abs_tol: 0.0, max_iterations: 128, max_faces: 1024 }
+        EpaSettings { rel_tol: 1e-10, abs_tol: 0.0, max_iterations: 256, max_faces: 1024 }
     }
 }
 

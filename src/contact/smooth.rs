@@ -78,20 +78,9 @@ pub fn wall_smooth(w: &Wall, pw: &Vec3, b: &Placed) -> Option<Touch<D3>> {
     }
     let mut p = p;
     if let Local::Kernel(kern) = b.local {
-        // A flat face pressed on the wall: act at the centre of the pressure (the kernel's
-        // boundary points weighted by their penetration), not at whichever corner the support
-        // map picked (which would tip a cube resting on its face).
-        let (mut sum, mut wsum) = (Vec3::zeros(), 0.0);
-        kern.for_each_sample(|x| {
-            let x = b.origin + b.rot * x;
-            let wgt = (pw[k] - x[k]) * side + b.margin;
-            if wgt > 0.0 {
-                sum += x * wgt;
-                wsum += wgt;
-            }
-        });
-        if wsum > 0.0 {
-            let c = sum / wsum;
+        // A flat face pressed on the wall: act at the centre of pressure, not at whichever
+        // corner the support map picked (which would tip a cube resting on its face).
+        if let Some(c) = super::sphero::pressure_centre(b, kern, &normal, pw) {
             // Keep the depth; move the point within the wall's plane.
             p = c - normal * (normal.dot(&(c - p)));
         }

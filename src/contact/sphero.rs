@@ -16,6 +16,22 @@ use super::support::{Local, Placed};
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
 
+/// Centre of pressure of the kernel of `b` pushed along `-c` against the plane through `on`
+/// (normal `c`, pointing to `b`): the kernel's boundary samples weighted by their reach
+/// `δ − (x − on)·c` into the margin zone; `None` when no sample reaches it.
+pub(crate) fn pressure_centre(b: &Placed, kern: &crate::shape::GjkKernel, c: &Vec3, on: &Vec3) -> Option<Vec3> {
+    let (mut sum, mut wsum) = (Vec3::zeros(), 0.0);
+    kern.for_each_sample(|x| {
+        let x = b.origin + b.rot * x;
+        let w = b.margin - (x - on).dot(c);
+        if w > 0.0 {
+            sum += x * w;
+            wsum += w;
+        }
+    });
+    (wsum > 0.0).then(|| sum / wsum)
+}
+
 /// Contact of two placed sphero-shapes (A is body 1; a facet is always A). `warm` is the normal
 /// of the previous step (from A to B); without it GJK starts from the line of centres.
 pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch<D3>>, QueryStats) {
@@ -66,7 +82,20 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
                 return (None, stats);
             }
             let c = -g.v / g.v.norm();
-            (touch(c, g.pa + c * ma, g.pb - c * mb), stats)
+            let (mut p1, mut p2) = (g.pa + c * ma, g.pb - c * mb);
+            if let (Local::Triangle(f), Local::Kernel(kern)) = (a.local, b.local) {
+                // A flat face of the particle on the facet: GJK's witness points are any pair of
+                // the two parallel faces; act at the centre of pressure instead (the kernel's
+                // boundary points weighted by how far they reach into the margin zone), which
+                // keeps a particle resting on its face from being tipped.
+                if (a.rot * f.normal()).dot(&c).abs() > 1.0 - 1e-9 {
+                    if let Some(cp) = pressure_centre(b, kern, &c, &g.pa) {
+                        p2 = cp - c * (c.dot(&(cp - g.pb)) + mb);
+                        p1 = p2 + c * (ma + mb - g.distance);
+                    }
+                }
+            }
+            (touch(c, p1, p2), stats)
         }
         _ => {
             // The kernels overlap.

@@ -49,7 +49,7 @@ pub const HILL_CLIMB_MIN_VERTICES: usize = 16;
 /// vertex order is counter-clockwise seen from outside (`(b - a) × (c - a)` points outwards).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ConvexPolyhedron {
-    /// Hull vertices, shape frame, in the order of their first occurrence in the input.
+    /// Hull vertices, shape frame, in input order (of a set of duplicates, Qhull keeps one).
     vertices: Vec<Vec3>,
     /// Outward-oriented triangles (indices into `vertices`).
     faces: Vec<[u32; 3]>,
