@@ -35,15 +35,18 @@
 //!    `max(rel_tol·depth, abs_tol, round-off)`, where the round-off floor is `64 ε` times the size
 //!    of `D` plus the magnitude of the support points.
 //!
-//! **Output.** `normal` is the direction of the best (smallest) upper bound found, and `depth`
-//! that upper bound, so that `depth` is exactly the overlap along `normal` (as in Algorithm 2,
-//! line 24) and never below the true depth. `pa`, `pb` are the EPA barycentric witness points:
-//! the projection of the origin on the face of `P` whose normal is `normal`, as the same convex
-//! combination of the face's points of `A` and `B` (clamped to the face), so `pa ∈ A`, `pb ∈ B`,
-//! and `pa − pb` is the closest point of that face to the origin: `(pa − pb)·normal ∈ [lower,
-//! depth]` and, for polytopes, `pa`, `pb` lie in the contact faces of `A` and `B`. When the best
-//! upper bound came from a probe direction (no face), they are the support points
-//! `S_A(normal)`, `S_B(−normal)`.
+//! **Output.** `normal` is the direction of the smallest upper bound found (ties within the
+//! round-off floor going to the face nearest the boundary of `D`), and `depth` the overlap along
+//! it, `h_D(normal)`, as in Algorithm 2, line 24: never below the true depth (up to round-off),
+//! and above it by at most the tolerance when `converged`; `lower` is the final lower bound.
+//! `pa`, `pb` are the EPA barycentric witness points: the projection of the origin on the face of
+//! `P` whose normal is `normal`, as the same convex combination of the face's points of `A` and
+//! `B` (clamped to the face), so `pa ∈ A`, `pb ∈ B`, and `pa − pb` is the point of that face
+//! closest to the origin; `(pa − pb)·normal` is the face's plane offset, `≤ depth`, equal to it up
+//! to the tolerance when the search converged on that face (as for polytopes, where `pa`, `pb`
+//! then lie in the contact faces of `A` and `B`, in their overlap). When the best upper bound came
+//! from a probe or containment direction (no face containing the origin's projection), they are
+//! the support points `S_A(normal)`, `S_B(−normal)`.
 //!
 //! **Robustness.** Visibility tests carry a round-off tolerance; the set of faces `w` sees is
 //! grown from `f` through face adjacency (so it is connected) and its horizon must be one simple
@@ -55,6 +58,8 @@
 use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};
 use crate::contact::pcn::tangents;
 use crate::math::{Real, Vec3};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 
 /// Settings of an [`epa_penetration`] run.
 #[derive(Clone, Copy, Debug)]
@@ -70,6 +75,9 @@ pub struct EpaSettings {
     pub max_faces: usize,
 }
 
+/// `rel_tol = 1e-10`, `abs_tol = 0`, 256 iterations, 1024 faces: polytopes converge to round-off
+/// (typically 5–30 iterations); curved sets need about 50 iterations for `1e-8` (balls in shallow
+/// contact), so a looser `rel_tol` (e.g. `1e-6`) suits curved kernels.
 impl Default for EpaSettings {
     fn default() -> Self {
         EpaSettings { rel_tol: 1e-10, abs_tol: 0.0, max_iterations: 256, max_faces: 1024 }
@@ -151,15 +159,16 @@ struct Best {
     normal: Vec3,
     pa: Vec3,
     pb: Vec3,
+    /// `h_D(n) − d_f` of the face the witnesses come from (infinite for support-point witnesses).
+    gap: Real,
 }
 
 impl Best {
-    fn offer(&mut self, h: Real, n: &Vec3, pa: Vec3, pb: Vec3) -> bool {
-        if h < self.upper {
-            *self = Best { upper: h, normal: *n, pa, pb };
-            true
-        } else {
-            false
+    /// Take `h` along `n` if it is smaller, or, within `tie` of the best, if its face is tighter
+    /// (so that at convergence the witnesses come from a face on the boundary of `D`).
+    fn offer(&mut self, h: Real, n: &Vec3, pa: Vec3, pb: Vec3, gap: Real, tie: Real) {
+        if h < self.upper - tie || (h <= self.upper + tie && gap < self.gap) {
+            *self = Best { upper: h, normal: *n, pa, pb, gap };
         }
     }
 }
@@ -168,19 +177,47 @@ impl Best {
 /// the triangle is degenerate (its area at the level of its round-off).
 fn plane(w: [&Vec3; 3]) -> Option<(Vec3, Real)> {
     // Pivot at the vertex opposite the longest edge: the smallest product of the edges crossed.
-    let len2 = |i: usize| (w[(i + 1) % 3] - w[i]).norm_squared();
-    let k = (0..3).max_by(|&i, &j| len2(i).total_cmp(&len2(j))).unwrap_or(0);
+    // Edge i runs from w[i] to w[i+1].
+    let e = [w[1] - w[0], w[2] - w[1], w[0] - w[2]];
+    let l = [e[0].norm_squared(), e[1].norm_squared(), e[2].norm_squared()];
+    let k = if l[0] >= l[1] && l[0] >= l[2] {
+        0
+    } else if l[1] >= l[2] {
+        1
+    } else {
+        2
+    };
     let p = (k + 2) % 3;
-    let x = w[(p + 1) % 3] - w[p];
-    let y = w[(p + 2) % 3] - w[p];
+    let (x, y) = (e[p], -e[(p + 2) % 3]); // w[p+1] − w[p], w[p+2] − w[p]
     let c = x.cross(&y);
-    let len = c.norm();
-    if !(len > 1e3 * Real::EPSILON * (x.norm() * y.norm())) || !len.is_finite() {
+    let len2 = c.norm_squared();
+    const THR: Real = 1e3 * Real::EPSILON;
+    if !len2.is_finite() || len2 <= THR * THR * l[p] * l[(p + 2) % 3] {
         return None;
     }
-    let n = c / len;
+    let n = c / len2.sqrt();
     let d = (n.dot(w[0]) + n.dot(w[1]) + n.dot(w[2])) / 3.0;
     Some((n, d))
+}
+
+/// A face in the priority queue, ordered so that the smallest plane offset comes first.
+struct Entry(Real, usize);
+
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
 }
 
 /// The polytope `P` with scratch space for the expansions.
@@ -188,6 +225,8 @@ struct Hull {
     verts: Vec<Vert>,
     faces: Vec<Face>,
     alive: usize,
+    /// Live faces by plane offset (dead entries are dropped when they surface).
+    queue: BinaryHeap<Entry>,
     mark: Vec<u32>,
     epoch: u32,
     stack: Vec<usize>,
@@ -224,10 +263,12 @@ impl Hull {
         }
         let mut verts = Vec::with_capacity(64);
         verts.extend_from_slice(&p);
+        let queue = faces.iter().enumerate().map(|(i, f)| Entry(f.d, i)).collect();
         Some(Hull {
             verts,
             faces,
             alive: 4,
+            queue,
             mark: Vec::new(),
             epoch: 0,
             stack: Vec::new(),
@@ -239,14 +280,14 @@ impl Hull {
     }
 
     /// The live face with the smallest plane offset `d` (closest to the origin if it is inside).
-    fn closest(&self) -> (usize, Real) {
-        let mut best = (0, Real::INFINITY);
-        for (i, f) in self.faces.iter().enumerate() {
-            if f.alive && f.d < best.1 {
-                best = (i, f.d);
+    fn closest(&mut self) -> (usize, Real) {
+        while let Some(e) = self.queue.peek() {
+            if self.faces[e.1].alive {
+                return (e.1, e.0);
             }
+            self.queue.pop();
         }
-        best
+        (0, Real::INFINITY)
     }
 
     /// The live face that sees `w` most (largest `n·w − d`).
@@ -325,7 +366,7 @@ impl Hull {
             let Some((n, d)) = plane([&self.verts[a].w, &self.verts[b].w, &w]) else {
                 return false;
             };
-            if min_d.is_some_and(|m| !(d >= m)) {
+            if min_d.is_some_and(|m| d.is_nan() || d < m) {
                 return false;
             }
             let g = self.faces[f].adj[e];
@@ -346,6 +387,7 @@ impl Hull {
         for (i, &(a, b, n, d, g, j)) in self.new_faces.iter().enumerate() {
             let adj = [g, base + (i + 1) % k, base + (i + k - 1) % k];
             self.faces.push(Face { v: [a, b, nv], adj, n, d, alive: true });
+            self.queue.push(Entry(d, base + i));
             self.faces[g].adj[j] = base + i;
         }
         self.alive += k;
@@ -390,7 +432,8 @@ impl Hull {
 }
 
 /// Penetration depth of the convex sets `A`, `B` with support maps `sa`, `sb` (world frame;
-/// `s(n)` maximises `n·x`; called with unit `n`), and the contact normal from A to B; see the
+/// `s(n)` maximises `n·x`; called with unit `n`, and with any nonzero `n` by GJK when `A ⊖ B` is
+/// flat), and the contact normal from A to B; see the
 /// module documentation for the definitions. `guess` is an approximate normal from A to B (e.g.
 /// the previous normal, or the centre-to-centre direction; any nonzero vector). Returns `None`
 /// only when the sets are apart (a separating axis was found, or for flat Minkowski differences,
@@ -404,14 +447,14 @@ pub fn epa_penetration(
     let gn = guess.norm();
     let g = if gn > 0.0 && gn.is_finite() { guess / gn } else { Vec3::x() };
     let mut sup = Support { sa, sb, calls: 0, mag: 0.0 };
-    let mut best = Best { upper: Real::INFINITY, normal: g, pa: Vec3::zeros(), pb: Vec3::zeros() };
+    let mut best = Best { upper: Real::INFINITY, normal: g, pa: Vec3::zeros(), pb: Vec3::zeros(), gap: Real::INFINITY };
     let mut pts: Vec<Vert> = Vec::with_capacity(12);
 
     // 1. Probes along ±g, ±t1, ±t2.
     let (t1, t2) = tangents(&g);
     let probe = |d: &Vec3, pts: &mut Vec<Vert>, best: &mut Best, sup: &mut Support<_, _>| -> Option<()> {
         let v = sup.eval(d)?;
-        best.offer(d.dot(&v.w), d, v.a, v.b);
+        best.offer(d.dot(&v.w), d, v.a, v.b, Real::INFINITY, 0.0);
         pts.push(v);
         Some(())
     };
@@ -498,22 +541,8 @@ pub fn epa_penetration(
         i3 = j3;
     }
     let scale = diameter(&pts);
-    let mut hull = match Hull::tetrahedron([pts[i0], pts[i1], pts[i2], pts[i3]]) {
-        Some(h) => h,
-        None => return flat(sup, pts, &g, None, &best, set),
-    };
     let tol_round = 64.0 * Real::EPSILON * (scale + sup.mag);
-    for (i, p) in pts.iter().enumerate() {
-        if i == i0 || i == i1 || i == i2 || i == i3 {
-            continue;
-        }
-        let (f, s) = hull.most_visible(&p.w);
-        if s > tol_round {
-            hull.insert(*p, f, tol_round, None);
-        }
-    }
 
-    let mut iterations = 0u32;
     let out = |best: &Best, lower: Real, iterations: u32, calls: u32, converged: bool| {
         let depth = best.upper.max(0.0);
         Some(EpaOutput {
@@ -527,6 +556,21 @@ pub fn epa_penetration(
             converged,
         })
     };
+
+    let Some(mut hull) = Hull::tetrahedron([pts[i0], pts[i1], pts[i2], pts[i3]]) else {
+        // Unreachable for finite points (the tetrahedron is well conditioned): only bounds.
+        return out(&best, 0.0, 0, sup.calls, false);
+    };
+    for (i, p) in pts.iter().enumerate() {
+        if i == i0 || i == i1 || i == i2 || i == i3 {
+            continue;
+        }
+        let (f, s) = hull.most_visible(&p.w);
+        if s > tol_round {
+            hull.insert(*p, f, tol_round, None);
+        }
+    }
+    let mut iterations = 0u32;
 
     // 2. Containment: grow P until the origin is inside (within round-off).
     loop {
@@ -544,20 +588,18 @@ pub fn epa_penetration(
         if h < 0.0 {
             return None; // n separates the sets
         }
-        best.offer(h, &n, v.a, v.b);
+        best.offer(h, &n, v.a, v.b, Real::INFINITY, 0.0);
         if !hull.insert(v, f, tol_round, None) {
             return out(&best, 0.0, iterations, sup.calls, false);
         }
     }
 
-    // 3. Expansion towards the boundary of D nearest the origin.
+    // 3. Expansion towards the boundary of D nearest the origin. The closest face is evaluated
+    // before every stop, so that a converged result takes its witnesses from a face on the
+    // boundary of D.
     loop {
         let (f, d) = hull.closest();
         let lower = d.max(0.0);
-        let tol = (set.rel_tol * best.upper).max(set.abs_tol).max(tol_round);
-        if best.upper - lower <= tol {
-            return out(&best, lower, iterations, sup.calls, true);
-        }
         if iterations >= set.max_iterations || hull.alive >= set.max_faces {
             return out(&best, lower, iterations, sup.calls, false);
         }
@@ -565,12 +607,12 @@ pub fn epa_penetration(
         let n = hull.faces[f].n;
         let v = sup.eval(&n)?;
         let h = n.dot(&v.w);
-        if h < best.upper {
+        if h <= best.upper + tol_round && h - d < best.gap {
             let (pa, pb) = hull.witness(f);
-            best.offer(h, &n, pa, pb);
+            best.offer(h, &n, pa, pb, h - d, tol_round);
         }
         let tol = (set.rel_tol * best.upper).max(set.abs_tol).max(tol_round);
-        if h - d <= tol {
+        if best.upper - lower <= tol || h - d <= tol {
             return out(&best, lower, iterations, sup.calls, true);
         }
         if !hull.insert(v, f, tol_round, Some(-tol_round)) {

@@ -15,7 +15,7 @@
 //! stay apart for any overlap below half the smaller particle's smallest half-length.
 
 use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};
-use crate::contact::pcn::{pcn, tangents, Outcome, PcnOutput, PcnSettings};
+use crate::contact::pcn::{pcn, pcn_from, tangents, Outcome, PcnOutput, PcnSettings};
 use crate::contact::support::Placed;
 use crate::math::{Real, Vec3};
 use serde::{Deserialize, Serialize};
@@ -260,26 +260,30 @@ pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) 
                 if d.dot(c0) > 0.0 {
                     return (PcnOutput { outcome: Outcome::Separated, ..x }, false);
                 }
-                if -d.dot(c0) < d.norm() * set.angle_tol.cos() {
-                    let mut calls = 2;
-                    if probe(a, b, &x, &mut calls).is_none() {
-                        return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
-                    }
+                let mut calls = 2;
+                if -d.dot(c0) < d.norm() * set.angle_tol.cos() && probe(a, b, &x, &mut calls).is_none() {
+                    return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
                 }
+                let p = pcn_from(a, b, c0, Some((x.pa, x.pb)), &set);
+                let p = PcnOutput { support_calls: p.support_calls + calls, ..p };
+                return finish_hybrid(a, b, p);
             }
             let p = pcn(a, b, c0, &set);
-            if p.outcome != Outcome::Slow {
-                return (p, false);
-            }
-            let g = eroded_gjk(a, b, &p.c);
-            // Every normal's overlap bounds the depth from above: continue from the better one.
-            let best = if g.outcome == Outcome::Separated || g.depth() < p.depth() { g } else { p };
-            let best = PcnOutput {
-                iterations: p.iterations + g.iterations,
-                support_calls: p.support_calls + g.support_calls,
-                ..best
-            };
-            (settle(a, b, best), true)
+            finish_hybrid(a, b, p)
         }
     }
+}
+
+/// The hybrid after its PCN stage `p`: done unless PCN converged slowly, else GJK on the eroded
+/// shapes from PCN's normal and the check of [`settle`].
+fn finish_hybrid(a: &Placed, b: &Placed, p: PcnOutput) -> (PcnOutput, bool) {
+    if p.outcome != Outcome::Slow {
+        return (p, false);
+    }
+    let g = eroded_gjk(a, b, &p.c);
+    // Every normal's overlap bounds the depth from above: continue from the better one.
+    let best = if g.outcome == Outcome::Separated || g.depth() < p.depth() { g } else { p };
+    let best =
+        PcnOutput { iterations: p.iterations + g.iterations, support_calls: p.support_calls + g.support_calls, ..best };
+    (settle(a, b, best), true)
 }

@@ -97,6 +97,12 @@ pub(crate) fn tangents(c: &Vec3) -> (Vec3, Vec3) {
 
 /// PCN search from the initial normal `c0` (unit, A → B; e.g. the cached normal of the contact).
 pub fn pcn(a: &Placed, b: &Placed, c0: &Vec3, set: &PcnSettings) -> PcnOutput {
+    pcn_from(a, b, c0, None, set)
+}
+
+/// [`pcn`] with the support points at `c0` already evaluated (`start = (S_A(c0), S_B(−c0))`), so
+/// that a caller that has looked at `c0` does not pay for it twice.
+pub fn pcn_from(a: &Placed, b: &Placed, c0: &Vec3, start: Option<(Vec3, Vec3)>, set: &PcnSettings) -> PcnOutput {
     let mut calls = 0u32;
     let mut eval = |c: Vec3| -> Eval {
         calls += 2;
@@ -105,7 +111,10 @@ pub fn pcn(a: &Placed, b: &Placed, c0: &Vec3, set: &PcnSettings) -> PcnOutput {
         Eval { c, pa, pb, d: pb - pa }
     };
     let cos_tol = (set.angle_tol).cos();
-    let mut cur = eval(*c0);
+    let mut cur = match start {
+        Some((pa, pb)) => Eval { c: *c0, pa, pb, d: pb - pa },
+        None => eval(*c0),
+    };
     let mut it = 0u32;
     let mut mu = 0.0;
     let mut nu = 2.0;

@@ -109,7 +109,7 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
                 return (touch(c, point2 + c * depth, point2), stats);
             }
             stats.used_epa = true;
-            let set = EpaSettings { rel_tol: 1e-10, abs_tol: 1e-13 * scale, max_iterations: 128, max_faces: 512 };
+            let set = EpaSettings { rel_tol: 1e-9, abs_tol: 1e-13 * scale, max_iterations: 256, max_faces: 1024 };
             let c = match epa_penetration(sa, sb, &c0, &set) {
                 Some(e) => {
                     stats.iterations += e.iterations;
