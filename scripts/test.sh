@@ -3,6 +3,7 @@
 # tests (cargo, release profile) and the Python tests (pytest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+./scripts/ensure_build_deps.sh
 python3 -m venv .venv
 .venv/bin/pip install -q --upgrade pip
 .venv/bin/pip install -q ".[test]"

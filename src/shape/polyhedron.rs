@@ -39,9 +39,11 @@ use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Hulls with more vertices than this find their support point by hill-climbing the vertex
-/// adjacency; smaller ones scan all vertices (faster below about this size).
-pub const HILL_CLIMB_MIN_VERTICES: usize = 16;
+/// [`ConvexPolyhedron::support`] hill-climbs the vertex adjacency on hulls with more vertices than
+/// this and scans all vertices on smaller ones. A scan costs about 1.5 ns per vertex, a climb
+/// from the best axis-extreme vertex about 100 ns (measured on random hulls of 20 to 1000 points);
+/// a warm-started [`ConvexPolyhedron::support_from`] about 20 ns whatever the size.
+pub const HILL_CLIMB_MIN_VERTICES: usize = 64;
 
 /// A convex polyhedron (the convex hull of a point set), for the GJK kernel of Section 5.
 ///
