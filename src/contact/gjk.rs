@@ -118,14 +118,18 @@ impl Simplex {
         let vol = (p1 - p0).cross(&(p2 - p0)).dot(&(p3 - p0));
         let scale = (p1 - p0).norm() * (p2 - p0).norm() * (p3 - p0).norm();
         let degenerate = vol.abs() <= 1e-12 * scale;
+        // The closest point of a tetrahedron not containing the origin is the closest of its four
+        // faces' closest points; the side tests only decide containment (on slivers they are at
+        // round-off level and must not pick the face).
         let mut best: Option<(Real, [usize; 3], Sub, [Real; 3])> = None;
+        let mut inside = !degenerate;
         for (f, opp) in FACES {
             let (a, b, c) = (pts[f[0]], pts[f[1]], pts[f[2]]);
             let nrm = (b - a).cross(&(c - a));
             let side_origin = -a.dot(&nrm);
             let side_opp = (pts[opp] - a).dot(&nrm);
-            if !degenerate && side_origin * side_opp >= 0.0 {
-                continue; // the origin is on the inner side of this face
+            if side_origin * side_opp < 0.0 {
+                inside = false; // the origin is beyond this face
             }
             let (sub, l) = triangle(&a, &b, &c);
             let q = (0..sub.1).fold(Vec3::zeros(), |s, k| s + pts[f[sub.0[k]]] * l[k]);
@@ -134,7 +138,7 @@ impl Simplex {
                 best = Some((d2, f, sub, l));
             }
         }
-        match best {
+        match if inside { None } else { best } {
             None => {
                 // Inside every face: the origin is in the tetrahedron.
                 let lam = barycentric_tetra(&pts);
@@ -282,9 +286,15 @@ pub fn gjk_distance(sa: impl Fn(&Vec3) -> Vec3, sb: impl Fn(&Vec3) -> Vec3, v0: 
         if known || vv - vw <= set.rel_tol * vv {
             return out(&s, v, iterations, GjkStatus::Converged, vv.sqrt());
         }
+        let prev = s;
         s.v[s.n] = Vertex { w, a, b };
         s.n += 1;
         if !s.reduce() {
+            if vw > 0.0 {
+                // A separating plane is known (v·w > 0): the "containment" is round-off on a
+                // sliver; the previous iterate stands.
+                return out(&prev, v, iterations, GjkStatus::Converged, vv.sqrt());
+            }
             return out(&s, Vec3::zeros(), iterations, GjkStatus::Intersecting, 0.0);
         }
         let nv = s.point();
@@ -293,8 +303,9 @@ pub fn gjk_distance(sa: impl Fn(&Vec3) -> Vec3, sb: impl Fn(&Vec3) -> Vec3, v0: 
             return out(&s, nv, iterations, GjkStatus::Intersecting, 0.0);
         }
         if nvv >= vv {
-            // No progress (round-off): v is as good as it gets.
-            return out(&s, nv, iterations, GjkStatus::Converged, nvv.sqrt());
+            // No progress (round-off): the previous iterate is as good as it gets (the new
+            // simplex's point is not closer, and may be far off on a sliver).
+            return out(&prev, v, iterations, GjkStatus::Converged, vv.sqrt());
         }
         v = nv;
         if iterations >= set.max_iterations {
