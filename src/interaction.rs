@@ -197,8 +197,8 @@ pub struct Interactions<D: Dim> {
     /// The interactions, in a deterministic order.
     pub list: Vec<Interaction<D>>,
     index: FxHashMap<(u32, u32), u32>,
-    /// Insertions and removals since the list was last sorted.
-    #[serde(skip)]
+    /// Insertions and removals since the list was last sorted (kept in checkpoints: it decides
+    /// when the list is re-sorted, hence the order of force assembly).
     changes: usize,
 }
 

@@ -11,6 +11,7 @@
 //! ([`engine::NewtonIntegrator`]) → periodic engines.
 
 pub mod body;
+pub mod checkpoint;
 pub mod collider;
 pub mod contact;
 pub mod engine;

@@ -16,7 +16,7 @@ use crate::parallel;
 use crate::shape::ShapeSet;
 use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct SapBound {
     coord: Real,
     id: u32,
@@ -41,11 +41,12 @@ pub struct InsertionSortCollider {
     pub num_updates: u64,
     /// Number of full re-initialisations (read-only).
     pub num_reinit: u64,
-    #[serde(skip)]
+    /// Sorted lists and boxes (kept in checkpoints, so that a restarted run finds the same
+    /// potential pairs in the same order as the straight one).
     st: SapState,
 }
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 struct SapState {
     ready: bool,
     bodies_version: u64,
@@ -64,7 +65,7 @@ struct SapState {
     refs: Vec<BoxRef>,
 }
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 struct BoxRef {
     pos: [Real; 3],
     ori: [Real; 4],

@@ -41,6 +41,10 @@ pub enum GeomFunctor {
     FacetGjkParticle,
     /// `Ig2_Facet_Sphere_ScGeom` (also `...ScGeom6D`).
     FacetSphere,
+    /// `Ig2_Facet_Superquadrics_SuperquadricsGeom`.
+    FacetSuperquadrics,
+    /// `Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom`.
+    FacetPolySuperellipsoid,
 }
 
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
@@ -72,6 +76,8 @@ impl GeomFunctor {
             GeomFunctor::WallGjkParticle => either(Wall, GjkParticle),
             GeomFunctor::FacetGjkParticle => either(Facet, GjkParticle),
             GeomFunctor::FacetSphere => either(Facet, Sphere),
+            GeomFunctor::FacetSuperquadrics => either(Facet, Superellipsoid),
+            GeomFunctor::FacetPolySuperellipsoid => either(Facet, PolySuperellipsoid),
         }
     }
     /// The algorithm of the iterative functors (hybrid for the others, unused).
@@ -96,6 +102,8 @@ impl GeomFunctor {
             GeomFunctor::WallGjkParticle => "Ig2_Wall_GJKParticle_GJKParticleGeom",
             GeomFunctor::FacetGjkParticle => "Ig2_Facet_GJKParticle_GJKParticleGeom",
             GeomFunctor::FacetSphere => "Ig2_Facet_Sphere_ScGeom",
+            GeomFunctor::FacetSuperquadrics => "Ig2_Facet_Superquadrics_SuperquadricsGeom",
+            GeomFunctor::FacetPolySuperellipsoid => "Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom",
         }
     }
     /// The functor a pair of kinds needs (for error messages).
@@ -113,6 +121,8 @@ impl GeomFunctor {
             GeomFunctor::WallGjkParticle,
             GeomFunctor::FacetGjkParticle,
             GeomFunctor::FacetSphere,
+            GeomFunctor::FacetSuperquadrics,
+            GeomFunctor::FacetPolySuperellipsoid,
         ];
         all.into_iter().find(|g| g.handles(a, b))
     }

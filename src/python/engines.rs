@@ -262,6 +262,20 @@ functor_class!(
     ["shrinkFactor"]
 );
 functor_class!(
+    Ig2FacetSuperquadrics,
+    "Ig2_Facet_Superquadrics_SuperquadricsGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FacetSuperquadrics) },
+    []
+);
+functor_class!(
+    Ig2FacetPolySuperellipsoid,
+    "Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FacetPolySuperellipsoid) },
+    []
+);
+functor_class!(
     Ip2GjkParticle,
     "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys",
     PyPhysFunctor,

@@ -58,6 +58,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Ig2WallGjkParticle>()?;
     m.add_class::<Ig2FacetGjkParticle>()?;
     m.add_class::<Ig2FacetSphere>()?;
+    m.add_class::<Ig2FacetSuperquadrics>()?;
+    m.add_class::<Ig2FacetPolySuperellipsoid>()?;
     m.add_class::<Ip2GjkParticle>()?;
     m.add_class::<GjkParticleLawPy>()?;
     m.add_class::<PyFunctor>()?;
