@@ -83,7 +83,98 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResul
     }
 }
 
+/// Scenes saved in memory by `O.saveTmp`, by dimension and mark.
+fn tmp_store() -> &'static std::sync::Mutex<std::collections::HashMap<(usize, String), Vec<u8>>> {
+    static STORE: OnceLock<std::sync::Mutex<std::collections::HashMap<(usize, String), Vec<u8>>>> = OnceLock::new();
+    STORE.get_or_init(Default::default)
+}
+
 impl Omega {
+    /// The checkpoint bytes of the scene with the Python side's state (`sudodem._checkpoint`).
+    fn checkpoint_bytes(&self, py: Python<'_>) -> PyResult<Vec<u8>> {
+        self.ensure_stopped("cannot save the scene")?;
+        let extra: Vec<u8> = py.import("sudodem._checkpoint")?.call_method0("extra_state")?.extract()?;
+        let mut callables = vec![];
+        for (k, e) in self.h.py_engines.lock().unwrap().iter().enumerate() {
+            if let Ok(r) = e.bind(py).cast::<PyPyRunner>() {
+                if let Some(super::engines::PyCommand::Callable(c)) = &*r.borrow().cmd.lock().unwrap() {
+                    let name = c.bind(py).getattr("__name__").map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+                    callables.push(format!("O.engines[{k}] calls {name}"));
+                }
+            }
+        }
+        if !callables.is_empty() {
+            let msg = format!(
+                "O.save: a PyRunner command given as a Python callable cannot be saved ({}); after loading, \
+                 that PyRunner does nothing until its command is set again (use a command string to keep it)",
+                callables.join(", ")
+            );
+            py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+        }
+        let g = self.h.lock(py);
+        crate::with_scene!(&*g, s, D => crate::checkpoint::save(s, &extra)).map_err(sim_err)
+    }
+
+    /// Replace the scene by the one in checkpoint `bytes` (checked completely first) and rebuild
+    /// the Python objects that view it: materials, engines (with their labels as builtins, and
+    /// PyRunner commands compiled in the caller's namespace), and the Python side's state.
+    fn restore_checkpoint(&self, py: Python<'_>, bytes: &[u8]) -> PyResult<()> {
+        let (scene, extra) = if self.h.dim == 3 {
+            let (s, e) = crate::checkpoint::load::<D3>(bytes).map_err(sim_err)?;
+            (AnyScene::D3(s), e)
+        } else {
+            let (s, e) = crate::checkpoint::load::<D2>(bytes).map_err(sim_err)?;
+            (AnyScene::D2(s), e)
+        };
+        self.pause(py)?;
+        self.detach_all(py);
+        let (mats, slots): (Vec<Material>, Vec<(String, String, String)>) = {
+            let mut g = self.h.lock(py);
+            *g = scene;
+            crate::with_scene!(&mut *g, s, D => (
+                s.materials.clone(),
+                s.engines
+                    .iter()
+                    .map(|e| {
+                        let cmd = match &e.engine {
+                            crate::engine::Engine::External { command, .. } => command.clone(),
+                            _ => String::new(),
+                        };
+                        (e.class_name().to_string(), e.label.clone(), cmd)
+                    })
+                    .collect(),
+            ))
+        };
+        let mut pm = Vec::with_capacity(mats.len());
+        for (k, m) in mats.iter().enumerate() {
+            pm.push(PyMaterial::wrap(py, m, MatInner::Attached(self.h.clone(), k))?);
+        }
+        *self.h.py_materials.lock().unwrap() = pm;
+        let core = py.import("sudodem._core")?;
+        // PyRunner commands run in the namespace of the script calling O.load.
+        let main = super::engines::caller_globals(py)?;
+        let mut engines = Vec::with_capacity(slots.len());
+        for (k, (class, label, cmd)) in slots.iter().enumerate() {
+            let obj = core.getattr(class.as_str())?.call0()?;
+            let pe = obj.cast::<PyEngine>()?;
+            *pe.borrow().inner.lock().unwrap() = EngineInner::Attached(self.h.clone(), k);
+            if let Ok(r) = obj.cast::<PyPyRunner>() {
+                if !cmd.is_empty() && !cmd.starts_with("<callable ") {
+                    let code =
+                        py.import("builtins")?.getattr("compile")?.call1((cmd.as_str(), "<PyRunner>", "exec"))?;
+                    *r.borrow().cmd.lock().unwrap() =
+                        Some(super::engines::PyCommand::Code(code.unbind(), main.clone_ref(py)));
+                }
+            }
+            let obj = obj.unbind();
+            set_builtin(py, label, &obj)?;
+            engines.push(obj);
+        }
+        *self.h.py_engines.lock().unwrap() = engines;
+        py.import("sudodem._checkpoint")?.call_method1("restore_extra", (pyo3::types::PyBytes::new(py, &extra),))?;
+        Ok(())
+    }
+
     fn wait_impl(&self, py: Python<'_>) -> PyResult<()> {
         if IN_DRIVE.with(|f| f.get()) {
             return Err(PyRuntimeError::new_err("O.wait() cannot be called from inside the running simulation (e.g. from a PyRunner); use O.pause() to stop it"));
@@ -349,6 +440,40 @@ impl Omega {
         let r = self.wait_impl(py);
         self.h.stop.store(false, Ordering::SeqCst);
         r
+    }
+    /// Save the whole scene — bodies, materials, interactions with their shear history and
+    /// warm-start normals, engines with their state and labels, time, iteration, the random
+    /// generator of `rotate=True` — to `file` (versioned, compressed, checksummed binary; see
+    /// `sudodem::checkpoint`). A PyRunner's command string is saved; a PyRunner given a Python
+    /// callable cannot be, and is reported by name (a warning through `logging`).
+    fn save(&self, py: Python<'_>, file: std::path::PathBuf) -> PyResult<()> {
+        let bytes = self.checkpoint_bytes(py)?;
+        let tmp = file.with_extension("sudodem-tmp");
+        std::fs::write(&tmp, &bytes)
+            .and_then(|_| std::fs::rename(&tmp, &file))
+            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("cannot write {}: {e}", file.display())))
+    }
+    /// Load a scene saved by `O.save(file)`, replacing the current one. A file of a newer format,
+    /// of the other dimension, truncated or corrupted raises `ValueError` and leaves the current
+    /// scene untouched.
+    fn load(&self, py: Python<'_>, file: std::path::PathBuf) -> PyResult<()> {
+        let bytes = std::fs::read(&file)
+            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("cannot read {}: {e}", file.display())))?;
+        self.restore_checkpoint(py, &bytes)
+    }
+    /// Save the scene in memory under `mark` (`O.loadTmp(mark)` restores it).
+    #[pyo3(name = "saveTmp", signature = (mark = ""))]
+    fn save_tmp(&self, py: Python<'_>, mark: &str) -> PyResult<()> {
+        let bytes = self.checkpoint_bytes(py)?;
+        tmp_store().lock().unwrap().insert((self.h.dim, mark.to_string()), bytes);
+        Ok(())
+    }
+    /// Restore the scene saved in memory by `O.saveTmp(mark)`.
+    #[pyo3(name = "loadTmp", signature = (mark = ""))]
+    fn load_tmp(&self, py: Python<'_>, mark: &str) -> PyResult<()> {
+        let bytes = tmp_store().lock().unwrap().get(&(self.h.dim, mark.to_string())).cloned();
+        let bytes = bytes.ok_or_else(|| PyKeyError::new_err(format!("no scene saved by O.saveTmp({mark:?})")))?;
+        self.restore_checkpoint(py, &bytes)
     }
     /// Empty the scene (bodies, interactions, materials, engines, time).
     fn reset(&self, py: Python<'_>) -> PyResult<()> {
