@@ -40,6 +40,23 @@ pub struct ContactForce<D: Dim> {
     pub torque1: D::A,
     /// Torque on body 2.
     pub torque2: D::A,
+    /// Energy dissipated by Coulomb sliding in this step (for [`EnergyTracker`]).
+    pub friction_dissipation: Real,
+}
+
+/// Energies of `O.trackEnergy` / `O.energy` that are not functions of the state: what friction
+/// (Coulomb sliding), viscous damping and local (non-viscous) damping dissipated since tracking
+/// started. The state functions (kinetic, gravitational, elastic) are computed on demand.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct EnergyTracker {
+    /// Accumulate the dissipations (set by `O.trackEnergy`).
+    pub enabled: bool,
+    /// Energy dissipated by Coulomb sliding (`plastDissip`).
+    pub friction: Real,
+    /// Energy dissipated by the viscous contact forces (`viscDamp`).
+    pub viscous: Real,
+    /// Energy dissipated by the local damping of the integrator (`nonviscDamp`).
+    pub local_damping: Real,
 }
 
 impl<D: Dim> Default for Forces<D> {
@@ -121,6 +138,9 @@ pub struct Scene<D: Dim> {
     pub bodies_version: u64,
     /// Index of the next engine to run within the current step.
     pub engine_cursor: usize,
+    /// Dissipated energies (`O.trackEnergy`).
+    #[serde(default)]
+    pub energy: EnergyTracker,
     #[serde(skip, default = "Instant::now")]
     clock: Instant,
 }
@@ -140,6 +160,7 @@ impl<D: Dim> Default for Scene<D> {
             stop_at_iter: 0,
             bodies_version: 0,
             engine_cursor: 0,
+            energy: EnergyTracker::default(),
             clock: Instant::now(),
         }
     }
@@ -384,6 +405,47 @@ impl<D: Dim> Scene<D> {
             .filter(|b| b.dynamic)
             .map(|b| 0.5 * b.state.mass * b.state.vel.norm2() + b.state.rot_kinetic_energy())
             .sum()
+    }
+
+    /// The energies of `O.energy`: translational and rotational kinetic energy of the dynamic
+    /// bodies (`kinTrans`, `kinRot`), gravitational potential `−Σ m g·x` with the gravity of the
+    /// first integrator (`gravPotential`), elastic energy stored in the contact springs
+    /// `½ kn δ² + ½ |Fs|²/ks` (`elastPotential`), and the dissipations accumulated since
+    /// tracking started ([`EnergyTracker`]: `plastDissip`, `viscDamp`, `nonviscDamp`). With every
+    /// dissipation tracked their sum stays constant (up to the time integration's error).
+    pub fn energies(&self) -> Vec<(&'static str, Real)> {
+        let g = self
+            .engines
+            .iter()
+            .find_map(|e| match &e.engine {
+                crate::engine::Engine::Newton(n) => Some(D::V::from_slice(&n.gravity[..D::N])),
+                _ => None,
+            })
+            .unwrap_or(D::V::zero());
+        let (mut kt, mut kr, mut ep) = (0.0, 0.0, 0.0);
+        for b in self.bodies.iter().filter(|b| b.dynamic) {
+            kt += 0.5 * b.state.mass * b.state.vel.norm2();
+            kr += b.state.rot_kinetic_energy();
+            ep -= b.state.mass * g.dot(&b.state.pos);
+        }
+        let mut el = 0.0;
+        for i in &self.interactions.list {
+            if let (Some(gm), Some(ph)) = (i.geom(), i.phys()) {
+                el += 0.5 * ph.kn * gm.depth * gm.depth;
+                if ph.ks > 0.0 {
+                    el += 0.5 * ph.shear_force.norm2() / ph.ks;
+                }
+            }
+        }
+        vec![
+            ("kinTrans", kt),
+            ("kinRot", kr),
+            ("gravPotential", ep),
+            ("elastPotential", el),
+            ("plastDissip", self.energy.friction),
+            ("viscDamp", self.energy.viscous),
+            ("nonviscDamp", self.energy.local_damping),
+        ]
     }
 
     /// Unbalanced force: mean resultant force on dynamic bodies (contacts + applied + gravity

@@ -275,12 +275,17 @@ impl InteractionLoop {
         self.spheres = spheres;
         self.poses = poses;
         let fb = &mut scene.forces.fb;
+        let mut fric = 0.0;
         for r in records.iter().flatten() {
             let (a, b) = (r.id1 as usize, r.id2 as usize);
             fb[a].0 -= r.force;
             fb[a].1 += r.torque1;
             fb[b].0 += r.force;
             fb[b].1 += r.torque2;
+            fric += r.friction_dissipation;
+        }
+        if scene.energy.enabled {
+            scene.energy.friction += fric;
         }
         Ok(())
     }
@@ -358,5 +363,12 @@ fn update_interaction<D: Dim>(
         _ => 0.0,
     };
     let out = linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling);
-    Some(ContactForce { id1: i.id1, id2: i.id2, force: out.force, torque1: out.torque1, torque2: out.torque2 })
+    Some(ContactForce {
+        id1: i.id1,
+        id2: i.id2,
+        force: out.force,
+        torque1: out.torque1,
+        torque2: out.torque2,
+        friction_dissipation: out.friction_dissipation,
+    })
 }

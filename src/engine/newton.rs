@@ -50,6 +50,13 @@ impl NewtonIntegrator {
         let g = D::V::from_slice(&self.gravity[..D::N]);
         let quiet = std::mem::take(&mut self.quiet_system_flag);
         let bad = AtomicUsize::new(usize::MAX);
+        // Energy tracking: the velocities before the update, to account for what the local
+        // damping of Eq. (2a) dissipates (its force times the displacement of this step).
+        let before: Vec<(D::V, D::A)> = if scene.energy.enabled && !quiet {
+            scene.bodies.iter().map(|b| (b.state.vel, b.state.ang_vel)).collect()
+        } else {
+            vec![]
+        };
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
@@ -114,6 +121,51 @@ impl NewtonIntegrator {
             )));
         }
         self.max_velocity_sq = vmax2;
+        if !before.is_empty() {
+            let mut e = 0.0;
+            for (body, (v0, w0)) in scene.bodies.iter().zip(&before) {
+                let st = &body.state;
+                if !body.dynamic || !st.is_damped {
+                    continue;
+                }
+                let (f, t) = scene.forces.fb[body.id];
+                for k in 0..D::N {
+                    if st.blocked_trans(k) {
+                        continue;
+                    }
+                    let a = f.get(k) / st.mass + g.get(k);
+                    let d = alpha * a * sign0(a * v0.get(k));
+                    // The work of the damping force at the mean velocity of the step (what the
+                    // change of the kinetic energy between half steps sees).
+                    e += st.mass * d * 0.5 * (st.vel.get(k) + v0.get(k)) * dt;
+                }
+                for k in 0..<D::A as Linear>::LEN {
+                    if st.blocked_rot(k) {
+                        continue;
+                    }
+                    let tk = t.get(k);
+                    e += alpha * tk * sign0(tk * w0.get(k)) * 0.5 * (st.ang_vel.get(k) + w0.get(k)) * dt;
+                }
+            }
+            scene.energy.local_damping += e;
+            // The viscous contact forces of this step (stored in the contacts' physics) times the
+            // relative displacement of their contact points in this step, at the mean velocity.
+            let mut ev = 0.0;
+            let vel_at =
+                |b: usize, c: &D::V, v: &D::V, w: &D::A| *v + D::ang_cross(w, &(*c - scene.bodies[b].state.pos));
+            for i in &scene.interactions.list {
+                let (Some(gm), Some(ph)) = (i.geom(), i.phys()) else { continue };
+                let f = gm.normal * ph.normal_viscous + ph.shear_viscous;
+                let (a, b) = (i.id1 as usize, i.id2 as usize);
+                let c = gm.contact_point;
+                let sa = &scene.bodies[a].state;
+                let sb = &scene.bodies[b].state;
+                let va = (vel_at(a, &c, &before[a].0, &before[a].1) + vel_at(a, &c, &sa.vel, &sa.ang_vel)) * 0.5;
+                let vb = (vel_at(b, &c, &before[b].0, &before[b].1) + vel_at(b, &c, &sb.vel, &sb.ang_vel)) * 0.5;
+                ev -= f.dot(&(vb - va)) * dt;
+            }
+            scene.energy.viscous += ev;
+        }
         Ok(())
     }
 }

@@ -20,6 +20,8 @@ pub struct LawOutput<D: Dim> {
     pub torque1: D::A,
     /// Torque on body 2 about its mass centre.
     pub torque2: D::A,
+    /// Energy dissipated by Coulomb sliding in this step: `(|Fs_trial| − |Fs_max|)·|Fs_max|/ks`.
+    pub friction_dissipation: Real,
 }
 
 /// Apply the law to a touching pair. `pos1`, `pos2` are the mass centres, `m_eff` the
@@ -49,7 +51,11 @@ pub fn apply<D: Dim>(
     let max_fs = p.tan_phi * fn_el;
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;
+    let mut friction_dissipation = 0.0;
     if p.sliding {
+        if p.ks > 0.0 {
+            friction_dissipation = (fs2.sqrt() - max_fs.max(0.0)) * max_fs.max(0.0) / p.ks;
+        }
         fs = if fs2 > 0.0 { fs * (max_fs / fs2.sqrt()) } else { fs };
         p.shear_viscous = D::V::zero();
     } else if p.betas > 0.0 {
@@ -95,5 +101,5 @@ pub fn apply<D: Dim>(
             torque1 -= mtot;
         }
     }
-    LawOutput { force, torque1, torque2 }
+    LawOutput { force, torque1, torque2, friction_dissipation }
 }

@@ -441,6 +441,45 @@ impl Omega {
         self.h.stop.store(false, Ordering::SeqCst);
         r
     }
+    /// Track energies (`O.energy`): the dissipations by friction, viscous and local damping are
+    /// accumulated while this is true.
+    #[getter]
+    #[pyo3(name = "trackEnergy")]
+    fn track_energy(&self, py: Python<'_>) -> bool {
+        let g = self.h.lock(py);
+        crate::with_scene!(&*g, s, D => s.energy.enabled)
+    }
+    #[setter]
+    #[pyo3(name = "trackEnergy")]
+    fn set_track_energy(&self, py: Python<'_>, on: bool) -> PyResult<()> {
+        self.ensure_stopped("cannot change O.trackEnergy")?;
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.energy.enabled = on);
+        Ok(())
+    }
+    /// The energies (`keys()`, `items()`, `total()`, `[name]`, `clear()`): `kinTrans`, `kinRot`,
+    /// `gravPotential`, `elastPotential` (state functions) and `plastDissip`, `viscDamp`,
+    /// `nonviscDamp` (dissipated since tracking started; 0 unless `O.trackEnergy`).
+    #[getter]
+    fn energy(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let items: Vec<(&'static str, f64)> = {
+            let g = self.h.lock(py);
+            crate::with_scene!(&*g, s, D => s.energies())
+        };
+        let view = py.import("sudodem._energy")?.getattr("EnergyTracker")?;
+        Ok(view.call1((items, self.h.dim))?.unbind())
+    }
+    /// Zero the accumulated dissipations (`O.energy.clear()`).
+    #[pyo3(name = "_clear_energy")]
+    fn clear_energy(&self, py: Python<'_>) -> PyResult<()> {
+        self.ensure_stopped("cannot clear O.energy")?;
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => {
+            let on = s.energy.enabled;
+            s.energy = crate::scene::EnergyTracker { enabled: on, ..Default::default() };
+        });
+        Ok(())
+    }
     /// Save the whole scene — bodies, materials, interactions with their shear history and
     /// warm-start normals, engines with their state and labels, time, iteration, the random
     /// generator of `rotate=True` — to `file` (versioned, compressed, checksummed binary; see
