@@ -56,6 +56,7 @@ from ._gjkparticle_utils import (  # noqa: E402
     GJKSphere, GJKPolyhedron, GJKCone, GJKCylinder, GJKCuboid, NewGJKParticle, NewGJKParticle2,
 )
 from . import geom  # noqa: E402
+from . import plot  # noqa: E402
 from .utils import facet  # noqa: E402
 
 
