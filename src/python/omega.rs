@@ -52,17 +52,76 @@ impl Drop for RunGuard<'_> {
     }
 }
 
-fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResult<()> {
+/// A progress bar on stderr for `O.run(n, wait=True)` on a terminal: steps done, steps/s, ETA.
+struct Progress {
+    start_iter: u64,
+    target: u64,
+    t0: std::time::Instant,
+    last: std::time::Instant,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(start_iter: u64, target: u64) -> Self {
+        let now = std::time::Instant::now();
+        Progress { start_iter, target, t0: now, last: now, shown: false }
+    }
+    /// Redraw at most every 0.25 s, and only once the run has lasted 1 s (short runs stay quiet).
+    fn update(&mut self, iter: u64, done: bool) {
+        use std::io::Write;
+        let now = std::time::Instant::now();
+        let el = now.duration_since(self.t0).as_secs_f64();
+        if !done && (el < 1.0 || now.duration_since(self.last).as_secs_f64() < 0.25) {
+            return;
+        }
+        if done && !self.shown {
+            return;
+        }
+        self.last = now;
+        self.shown = true;
+        let total = (self.target - self.start_iter).max(1);
+        let n = iter.saturating_sub(self.start_iter).min(total);
+        let frac = n as f64 / total as f64;
+        let rate = n as f64 / el.max(1e-9);
+        let eta = if rate > 0.0 { (total - n) as f64 / rate } else { f64::INFINITY };
+        let w = 30usize;
+        let filled = ((frac * w as f64) as usize).min(w);
+        let bar: String = "#".repeat(filled) + &".".repeat(w - filled);
+        let mut e = std::io::stderr();
+        let _ = write!(e, "\r[{bar}] {:5.1}% {n}/{total} steps, {rate:.0} steps/s, ETA {eta:.0} s ", 100.0 * frac);
+        if done {
+            let _ = writeln!(e);
+        }
+        let _ = e.flush();
+    }
+}
+
+fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: bool) -> PyResult<()> {
     IN_DRIVE.with(|f| f.set(true));
     let _guard = RunGuard(h);
+    let mut bar: Option<Progress> = None;
+    if progress {
+        if let Some(t) = target {
+            let it = { crate::with_scene!(&*h.lock_nogil(), s, D => s.iter) };
+            bar = Some(Progress::new(it, t));
+        }
+    }
     loop {
-        let r = {
+        let (r, iter) = {
             let mut g = h.lock_nogil();
-            crate::with_scene!(&mut *g, s, D => s.advance(target, &h.stop, Some(Duration::from_millis(20))))
+            crate::with_scene!(&mut *g, s, D => (s.advance(target, &h.stop, Some(Duration::from_millis(20))), s.iter))
         };
         match r.map_err(sim_err)? {
-            Yield::Done => return Ok(()),
+            Yield::Done => {
+                if let Some(b) = bar.as_mut() {
+                    b.update(iter, true);
+                }
+                return Ok(());
+            }
             Yield::Slice => {
+                if let Some(b) = bar.as_mut() {
+                    b.update(iter, false);
+                }
                 if foreground {
                     Python::attach(|py| py.check_signals())?;
                 }
@@ -81,6 +140,33 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool) -> PyResul
             })?,
         }
     }
+}
+
+/// Stability estimate of the explicit integration: `sqrt(m / k)` for the lightest dynamic body and
+/// the stiffest contact stiffness any material gives (`Kn` of stiffness materials, `young · r` of
+/// `FrictMat` for that body's radius); the leapfrog of a spring–mass pair is stable for
+/// `ω dt < 2` with `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`. `None` without bodies or stiffness.
+fn stability_time_step<D: Dim>(s: &Scene<D>) -> Option<(f64, usize)> {
+    use crate::shape::ShapeSet;
+    let mut best: Option<(f64, usize)> = None;
+    for b in s.bodies.iter().filter(|b| b.dynamic && b.state.mass > 0.0) {
+        let r = b.shape.radius().unwrap_or(0.0);
+        let k = s
+            .materials
+            .iter()
+            .map(|m| match m.stiffness() {
+                Some((kn, _)) => kn,
+                None => m.frict().young * r,
+            })
+            .fold(0.0, f64::max);
+        if k > 0.0 {
+            let t = (b.state.mass / k).sqrt();
+            if best.is_none_or(|x| t < x.0) {
+                best = Some((t, b.id));
+            }
+        }
+    }
+    best
 }
 
 /// Scenes saved in memory by `O.saveTmp`, by dimension and mark.
@@ -381,10 +467,12 @@ impl Omega {
         ForceContainer { h: self.h.clone() }
     }
     /// Run `nSteps` steps (-1: until `O.pause()` or `stopAtIter`). `wait=True` returns when
-    /// done; otherwise the run goes on in the background (`O.wait()`, `O.pause()`).
-    #[pyo3(signature = (nSteps = -1, wait = false))]
+    /// done; otherwise the run goes on in the background (`O.wait()`, `O.pause()`). With
+    /// `wait=True` on a terminal a progress bar (steps/s, ETA) is drawn on stderr for runs longer
+    /// than a second; `quiet=True` (or stderr not a terminal) turns it off.
+    #[pyo3(signature = (nSteps = -1, wait = false, quiet = false))]
     #[allow(non_snake_case)]
-    fn run(&self, py: Python<'_>, nSteps: i64, wait: bool) -> PyResult<()> {
+    fn run(&self, py: Python<'_>, nSteps: i64, wait: bool, quiet: bool) -> PyResult<()> {
         if self.h.running.load(Ordering::SeqCst) {
             if wait {
                 return Err(PyRuntimeError::new_err(
@@ -393,25 +481,36 @@ impl Omega {
             }
             return Ok(());
         }
-        let target = {
+        let (target, dt_check) = {
             let mut g = self.h.lock(py);
             crate::with_scene!(&mut *g, s, D => {
                 s.reset_contact_stats();
-                (nSteps >= 0).then(|| s.iter + nSteps as u64)
+                ((nSteps >= 0).then(|| s.iter + nSteps as u64), (s.dt, stability_time_step(s)))
             })
         };
+        if let (dt, Some((crit, id))) = dt_check {
+            if dt > crit {
+                let msg = format!(
+                    "O.dt = {dt:.3e} s is above the stability estimate {crit:.3e} s = sqrt(m/k) of body #{id} (its \
+                     mass against the stiffest contact stiffness of the materials): the run may blow up"
+                );
+                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+            }
+        }
         for e in self.h.py_engines.lock().unwrap().iter() {
             e.bind(py).cast::<PyEngine>()?.borrow().sync_functors(py)?;
         }
         self.h.stop.store(false, Ordering::SeqCst);
         self.h.running.store(true, Ordering::SeqCst);
         if wait {
+            use std::io::IsTerminal;
+            let progress = !quiet && std::io::stderr().is_terminal();
             let h = self.h.clone();
-            return py.detach(move || drive(&h, target, true));
+            return py.detach(move || drive(&h, target, true, progress));
         }
         let h = self.h.clone();
         let t = std::thread::spawn(move || {
-            let r = drive(&h, target, false);
+            let r = drive(&h, target, false, false);
             if let Err(e) = r {
                 Python::attach(|py| {
                     e.clone_ref(py).print(py);
@@ -424,7 +523,7 @@ impl Omega {
     }
     /// Run one step.
     fn step(&self, py: Python<'_>) -> PyResult<()> {
-        self.run(py, 1, true)
+        self.run(py, 1, true, true)
     }
     /// Wait for a background run to finish (re-raises its error, if any).
     fn wait(&self, py: Python<'_>) -> PyResult<()> {
