@@ -92,3 +92,9 @@ try:
     fig.savefig(os.path.join(out, "packing.png"), dpi=110)
 except ImportError:
     print("matplotlib not installed: no packing.png (pip install matplotlib)")
+# A POV-Ray render of the final packing (needs the povray program; the .pov is kept beside it).
+try:
+    sudodem.snapshot(os.path.join(out, "packing_pov.png"), width=800, height=900, keepPov=True)
+    print("wrote", os.path.join(out, "packing_pov.png"))
+except RuntimeError as e:
+    print(e)

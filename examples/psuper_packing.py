@@ -6,7 +6,7 @@
 # rho = 2650, kn = 1e5 N/m, ks = 7e4 N/m, mu = 0.1; energy is dissipated in the contacts only
 # (viscous ratios betan = betas = 0.5, no local damping, so free fall keeps the total energy). Writes <outdir>/energy.csv (kinetic,
 # potential and total energy against steps, as Fig. 21), <outdir>/energy.png (if matplotlib is
-# installed), <outdir>/packing.txt (SudoDEM's 15-column outputParticles format) and
+# installed), <outdir>/packing_pov.png (POV-Ray render, if povray is installed), <outdir>/packing.txt (SudoDEM's 15-column outputParticles format) and
 # <outdir>/summary.json (packing fraction, contacts, narrow-phase statistics).
 import json, math, os, random, sys
 import sudodem
@@ -106,3 +106,9 @@ try:
     print("wrote", os.path.join(out, "energy.png"))
 except ImportError:
     print("matplotlib not installed: no energy.png (pip install matplotlib)")
+# A POV-Ray render of the final packing (needs the povray program; the .pov is kept beside it).
+try:
+    sudodem.snapshot(os.path.join(out, "packing_pov.png"), width=800, height=900, keepPov=True)
+    print("wrote", os.path.join(out, "packing_pov.png"))
+except RuntimeError as e:
+    print(e)

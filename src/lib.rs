@@ -24,6 +24,7 @@ pub mod parallel;
 pub mod scene;
 pub mod shape;
 pub mod utils;
+pub mod vtk;
 
 #[cfg(feature = "python")]
 pub mod python;

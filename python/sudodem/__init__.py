@@ -57,7 +57,13 @@ from ._gjkparticle_utils import (  # noqa: E402
 )
 from . import geom  # noqa: E402
 from . import plot  # noqa: E402
+from . import pov  # noqa: E402
+from .pov import snapshot  # noqa: E402
 from .utils import facet  # noqa: E402
+from . import _vtk as vtk  # noqa: E402
+from ._vtk import VTKRecorder  # noqa: E402
+import sys as _sys  # noqa: E402
+_sys.modules.setdefault(__name__ + ".vtk", vtk)  # ``import sudodem.vtk``
 
 
 def contact(a, b, algorithm="hybrid", warm=None, stats=False):
@@ -121,4 +127,5 @@ __all__ = [
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
     "setNumThreads", "numThreads",
+    "vtk", "VTKRecorder",
 ]

@@ -99,6 +99,17 @@ impl PyGjkParticle {
             Ok(local_vertices(g).iter().map(|v| Vector3::from_arr((r * (v - m.centre)).into())).collect())
         })
     }
+    /// Outward triangles of a polyhedron kernel's hull, as indices into `m_vertices` (empty for the
+    /// other kernels).
+    #[getter]
+    fn m_faces(&self, py: Python<'_>) -> PyResult<Vec<[u32; 3]>> {
+        self.with(py, |g, _| {
+            Ok(match g.kernel() {
+                GjkKernel::Polyhedron(p) => p.faces().to_vec(),
+                _ => vec![],
+            })
+        })
+    }
     /// True for a ball kernel.
     #[getter]
     #[pyo3(name = "isSphere")]

@@ -8,6 +8,7 @@ pub mod material;
 pub mod omega;
 pub mod superquadrics;
 pub mod values;
+pub mod vtk;
 
 use pyo3::prelude::*;
 
@@ -97,6 +98,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(superquadrics::_contact, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact_stats, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_voxel_porosity, m)?)?;
+    m.add_function(wrap_pyfunction!(vtk::_vtk_write, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -1,0 +1,516 @@
+//! VTK output for ParaView: particles as closed triangulated surfaces (`.vtu`), contacts as
+//! lines (`.vtp`), boundaries (facets and walls, `.vtu`) and `.pvd` collections of a run.
+//!
+//! Every particle is tessellated by one generic function over its support map
+//! ([`crate::contact::support::Placed::support`]): the support points along a latitude ×
+//! longitude grid of unit directions, neighbouring directions joined into triangles. For a
+//! smooth shape (sphere, superellipsoid, poly-superellipsoid) the support point along `n` is the
+//! surface point whose outward normal is `n`; for a GJK particle it is the kernel's support plus
+//! the margin. A new shape with a support map is therefore drawn with no further code.
+//!
+//! The XML files are laid out by the `vtkio` crate (inline base64-encoded binary arrays, a
+//! `UInt64` size header); the `.pvd` collection is plain XML written here.
+
+use crate::collider::Aabb;
+use crate::contact::support::Placed;
+use crate::error::SimError;
+use crate::math::{Real, Vec3, D3};
+use crate::scene::Scene;
+use crate::shape::{Shape3, ShapeSet};
+use std::path::{Path, PathBuf};
+use vtkio::model::{
+    Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, PolyDataPiece, UnstructuredGridPiece, Version,
+    VertexNumbers, Vtk,
+};
+
+fn io_err(path: &Path, e: impl std::fmt::Display) -> SimError {
+    SimError::Invalid(format!("VTK: cannot write '{}': {e}", path.display()))
+}
+
+/// A closed triangulated surface: points and triangles (indices into `points`), outward
+/// oriented (counter-clockwise seen from outside).
+#[derive(Clone, Debug, Default)]
+pub struct SurfaceMesh {
+    /// Vertices (world coordinates).
+    pub points: Vec<Vec3>,
+    /// Triangles.
+    pub triangles: Vec<[usize; 3]>,
+}
+
+/// Number of points of a body's surface at `resolution` (≥ 2): the two poles and
+/// `resolution − 1` rings of `2·resolution` points.
+pub fn points_per_body(resolution: usize) -> usize {
+    2 + (resolution - 1) * 2 * resolution
+}
+
+/// Number of triangles of a body's surface at `resolution` (≥ 2): `4·r·(r − 1)`.
+pub fn triangles_per_body(resolution: usize) -> usize {
+    4 * resolution * (resolution - 1)
+}
+
+/// Unit directions of the tessellation grid, in the order of the mesh points: the north pole
+/// (+z), rings `i = 1..resolution` at polar angle `π i/resolution` with `2·resolution`
+/// longitudes each, the south pole (−z).
+pub fn directions(resolution: usize) -> Vec<Vec3> {
+    let r = resolution;
+    let mut d = Vec::with_capacity(points_per_body(r));
+    d.push(Vec3::new(0.0, 0.0, 1.0));
+    for i in 1..r {
+        let th = std::f64::consts::PI * i as Real / r as Real;
+        let (st, ct) = th.sin_cos();
+        for j in 0..2 * r {
+            let ph = std::f64::consts::PI * j as Real / r as Real;
+            let (sp, cp) = ph.sin_cos();
+            d.push(Vec3::new(st * cp, st * sp, ct));
+        }
+    }
+    d.push(Vec3::new(0.0, 0.0, -1.0));
+    d
+}
+
+/// Triangles of the direction grid of [`directions`] (outward oriented).
+pub fn grid_triangles(resolution: usize) -> Vec<[usize; 3]> {
+    let r = resolution;
+    let m = 2 * r;
+    let ring = |i: usize, j: usize| 1 + (i - 1) * m + (j % m);
+    let south = points_per_body(r) - 1;
+    let mut t = Vec::with_capacity(triangles_per_body(r));
+    for j in 0..m {
+        t.push([0, ring(1, j), ring(1, j + 1)]);
+    }
+    for i in 1..r - 1 {
+        for j in 0..m {
+            let (a, b, c, d) = (ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j));
+            t.push([a, d, c]);
+            t.push([a, c, b]);
+        }
+    }
+    for j in 0..m {
+        t.push([ring(r - 1, j), south, ring(r - 1, j + 1)]);
+    }
+    t
+}
+
+/// The surface of any shape with a support map, tessellated at `resolution` (≥ 2): the
+/// support points along [`directions`], joined by [`grid_triangles`].
+pub fn tessellate(placed: &Placed<'_>, resolution: usize) -> SurfaceMesh {
+    let points = directions(resolution).iter().map(|n| placed.support(n)).collect();
+    SurfaceMesh { points, triangles: grid_triangles(resolution) }
+}
+
+fn check_resolution(resolution: usize) -> Result<(), SimError> {
+    if !(2..=1000).contains(&resolution) {
+        return Err(SimError::range("resolution", resolution, "must be 2..1000"));
+    }
+    Ok(())
+}
+
+fn is_particle(s: &Shape3) -> bool {
+    !matches!(s, Shape3::Wall(_) | Shape3::Facet(_))
+}
+
+fn flat(v: &[Vec3]) -> Vec<f64> {
+    v.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
+}
+
+fn export(data: DataSet, path: &Path) -> Result<(), SimError> {
+    if let Some(dir) = path.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| io_err(path, e))?;
+        }
+    }
+    let vtk = Vtk {
+        version: Version::new((1, 0)),
+        title: String::new(),
+        byte_order: ByteOrder::LittleEndian,
+        file_path: None,
+        data,
+    };
+    let mut buf = Vec::new();
+    vtk.write_xml(&mut buf).map_err(|e| io_err(path, e))?;
+    let mut text = String::from_utf8(buf).map_err(|e| io_err(path, e))?;
+    // vtkio 0.6 leaves out `NumberOfCells` when it is 0, which VTK's UnstructuredGrid reader
+    // (ParaView, meshio) requires: put it back.
+    if text.contains("type=\"UnstructuredGrid\"") && !text.contains("NumberOfCells=") {
+        text = text.replacen("<Piece NumberOfPoints=", "<Piece NumberOfCells=\"0\" NumberOfPoints=", 1);
+    }
+    std::fs::write(path, text).map_err(|e| io_err(path, e))
+}
+
+fn unstructured(
+    points: &[Vec3],
+    cells: Vec<Vec<usize>>,
+    cell_type: CellType,
+    point: Vec<Attribute>,
+    cell: Vec<Attribute>,
+) -> DataSet {
+    let mut connectivity = Vec::new();
+    let mut offsets = Vec::with_capacity(cells.len());
+    for c in &cells {
+        connectivity.extend(c.iter().map(|&k| k as u64));
+        offsets.push(connectivity.len() as u64);
+    }
+    DataSet::inline(UnstructuredGridPiece {
+        points: flat(points).into(),
+        cells: Cells { cell_verts: VertexNumbers::XML { connectivity, offsets }, types: vec![cell_type; cells.len()] },
+        data: Attributes { point, cell },
+    })
+}
+
+fn scalar_f(name: &str, v: Vec<f64>) -> Attribute {
+    Attribute::scalars(name, 1).with_data(v)
+}
+fn scalar_i(name: &str, v: Vec<i32>) -> Attribute {
+    Attribute::scalars(name, 1).with_data(v)
+}
+fn vector(name: &str, v: &[Vec3]) -> Attribute {
+    Attribute::generic(name, 3).with_data(flat(v))
+}
+
+/// Write every particle (bodies other than walls and facets, erased ones skipped) as a closed
+/// triangulated surface in world coordinates to an XML UnstructuredGrid file (`path` should
+/// end in `.vtu`), [`points_per_body`] points and [`triangles_per_body`] triangles per body, in
+/// the order of the ids. Point data, each value repeated over the points of its body: `id`,
+/// `velocity`, `angVel`, `displacement` (position − reference position), `shapeKind`
+/// ([`crate::shape::ShapeKind::index`]), `color`, `mass`.
+pub fn write_particles(scene: &Scene<D3>, path: impl AsRef<Path>, resolution: usize) -> Result<(), SimError> {
+    check_resolution(resolution)?;
+    let dirs = directions(resolution);
+    let tri = grid_triangles(resolution);
+    let npb = dirs.len();
+    let mut points = vec![];
+    let mut cells = vec![];
+    let (mut id, mut vel, mut angvel, mut displ, mut kind, mut color, mut mass) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for b in scene.bodies.iter().filter(|b| !b.erased && is_particle(&b.shape)) {
+        let st = &b.state;
+        let Some(placed) = Placed::new(&b.shape, &st.pos, &st.ori) else { continue };
+        let base = points.len();
+        points.extend(dirs.iter().map(|n| placed.support(n)));
+        cells.extend(tri.iter().map(|t| vec![base + t[0], base + t[1], base + t[2]]));
+        let c = b.shape.color();
+        for _ in 0..npb {
+            id.push(b.id as i32);
+            vel.push(st.vel);
+            angvel.push(st.ang_vel);
+            displ.push(st.pos - st.ref_pos);
+            kind.push(b.shape.kind().index() as i32);
+            color.push(Vec3::new(c[0], c[1], c[2]));
+            mass.push(st.mass);
+        }
+    }
+    let point = vec![
+        scalar_i("id", id),
+        vector("velocity", &vel),
+        vector("angVel", &angvel),
+        vector("displacement", &displ),
+        scalar_i("shapeKind", kind),
+        vector("color", &color),
+        scalar_f("mass", mass),
+    ];
+    export(unstructured(&points, cells, CellType::Triangle, point, vec![]), path.as_ref())
+}
+
+/// Write every real interaction as a line cell to an XML PolyData file (`path` should end in
+/// `.vtp`). The line joins the two bodies' positions; a wall or facet end is the contact point
+/// instead. Cell data: `id1`, `id2`, `normalForce` (elastic plus viscous, along the normal),
+/// `shearForce` (3), `depth`, `normal` (3, from body 1 to body 2).
+pub fn write_contacts(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), SimError> {
+    let mut points = vec![];
+    let (mut id1, mut id2, mut fnorm, mut fs, mut depth, mut normal) = (vec![], vec![], vec![], vec![], vec![], vec![]);
+    for i in &scene.interactions.list {
+        let Some(c) = i.contact.as_deref() else { continue };
+        let end = |id: u32| {
+            let b = &scene.bodies[id as usize];
+            if is_particle(&b.shape) {
+                b.state.pos
+            } else {
+                c.geom.contact_point
+            }
+        };
+        points.push(end(i.id1));
+        points.push(end(i.id2));
+        id1.push(i.id1 as i32);
+        id2.push(i.id2 as i32);
+        fnorm.push(c.phys.kn * c.geom.depth + c.phys.normal_viscous);
+        fs.push(c.phys.shear_force);
+        depth.push(c.geom.depth);
+        normal.push(c.geom.normal);
+    }
+    let n = id1.len() as u64;
+    let cell = vec![
+        scalar_i("id1", id1),
+        scalar_i("id2", id2),
+        scalar_f("normalForce", fnorm),
+        vector("shearForce", &fs),
+        scalar_f("depth", depth),
+        vector("normal", &normal),
+    ];
+    let lines = VertexNumbers::XML { connectivity: (0..2 * n).collect(), offsets: (1..=n).map(|k| 2 * k).collect() };
+    let piece = PolyDataPiece {
+        points: flat(&points).into(),
+        verts: None,
+        lines: Some(lines),
+        polys: None,
+        strips: None,
+        data: Attributes { point: vec![], cell },
+    };
+    export(DataSet::inline(piece), path.as_ref())
+}
+
+/// The box of the particles and facets (`None` when there are none).
+fn bodies_box(scene: &Scene<D3>) -> Option<Aabb<D3>> {
+    let mut bx: Option<Aabb<D3>> = None;
+    for b in scene.bodies.iter().filter(|b| !b.erased && !matches!(b.shape, Shape3::Wall(_))) {
+        let a = b.shape.aabb(&b.state.pos, &b.state.ori);
+        if !(a.min.iter().chain(a.max.iter()).all(|x| x.is_finite())) {
+            continue;
+        }
+        bx = Some(match bx {
+            None => a,
+            Some(o) => Aabb { min: o.min.inf(&a.min), max: o.max.sup(&a.max) },
+        });
+    }
+    bx
+}
+
+/// Write the boundaries to an XML UnstructuredGrid file (`path` should end in `.vtu`): each
+/// facet as a triangle, each infinite wall as a square-cornered quad on its plane covering the
+/// box of the other bodies enlarged by 20 % (a unit square about the wall's position when there
+/// are no other bodies). Cell data: `id`, `shapeKind`, `color`.
+pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), SimError> {
+    let bx = bodies_box(scene);
+    let mut points: Vec<Vec3> = vec![];
+    let mut cells = vec![];
+    let mut types = vec![];
+    let (mut id, mut kind, mut color) = (vec![], vec![], vec![]);
+    for b in scene.bodies.iter().filter(|b| !b.erased) {
+        let base = points.len();
+        match &b.shape {
+            Shape3::Facet(f) => {
+                let r = b.state.ori.to_rotation_matrix();
+                points.extend(f.vertices().iter().map(|v| b.state.pos + r * v));
+                cells.push(vec![base, base + 1, base + 2]);
+                types.push(CellType::Triangle);
+            }
+            Shape3::Wall(w) => {
+                let (lo, hi) = match &bx {
+                    Some(a) => {
+                        let c = (a.min + a.max) * 0.5;
+                        let h = (a.max - a.min) * 0.6;
+                        let h = h.map(|x| x.max(1e-3 * h.max()).max(1e-12));
+                        (c - h, c + h)
+                    }
+                    None => (b.state.pos - Vec3::repeat(0.5), b.state.pos + Vec3::repeat(0.5)),
+                };
+                let (u, v) = ((w.axis + 1) % 3, (w.axis + 2) % 3);
+                for (su, sv) in [(false, false), (true, false), (true, true), (false, true)] {
+                    let mut p = Vec3::zeros();
+                    p[w.axis] = b.state.pos[w.axis];
+                    p[u] = if su { hi[u] } else { lo[u] };
+                    p[v] = if sv { hi[v] } else { lo[v] };
+                    points.push(p);
+                }
+                cells.push(vec![base, base + 1, base + 2, base + 3]);
+                types.push(CellType::Quad);
+            }
+            _ => continue,
+        }
+        let c = b.shape.color();
+        id.push(b.id as i32);
+        kind.push(b.shape.kind().index() as i32);
+        color.push(Vec3::new(c[0], c[1], c[2]));
+    }
+    let cell = vec![scalar_i("id", id), scalar_i("shapeKind", kind), vector("color", &color)];
+    let mut ds = unstructured(&points, cells, CellType::Triangle, vec![], cell);
+    if let DataSet::UnstructuredGrid { pieces, .. } = &mut ds {
+        if let Some(vtkio::model::Piece::Inline(p)) = pieces.first_mut() {
+            p.cells.types = types;
+        }
+    }
+    export(ds, path.as_ref())
+}
+
+/// A `.pvd` collection (ParaView opens the series in one click): data sets by time.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Pvd {
+    /// `(time, file name relative to the .pvd's folder)`, in increasing time.
+    pub entries: Vec<(Real, String)>,
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('"', "&quot;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+fn xml_unescape(s: &str) -> String {
+    s.replace("&quot;", "\"").replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&")
+}
+
+fn attr<'a>(line: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let start = line.find(&key)? + key.len();
+    let len = line[start..].find('"')?;
+    Some(&line[start..start + len])
+}
+
+impl Pvd {
+    /// Read a collection written by [`Pvd::write`] (empty when the file does not exist).
+    pub fn load(path: impl AsRef<Path>) -> Pvd {
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let mut entries = vec![];
+        for line in text.lines().filter(|l| l.trim_start().starts_with("<DataSet")) {
+            if let (Some(t), Some(f)) = (attr(line, "timestep"), attr(line, "file")) {
+                if let Ok(t) = t.parse::<Real>() {
+                    entries.push((t, xml_unescape(f)));
+                }
+            }
+        }
+        Pvd { entries }
+    }
+
+    /// Add a data set at `time`; entries at this time or later (left by an earlier run with
+    /// the same file names) are dropped first.
+    pub fn add(&mut self, time: Real, file: impl Into<String>) {
+        let file = file.into();
+        self.entries.retain(|(t, f)| *t < time && *f != file);
+        self.entries.push((time, file));
+    }
+
+    /// Write the collection (plain XML).
+    pub fn write(&self, path: impl AsRef<Path>) -> Result<(), SimError> {
+        let path = path.as_ref();
+        let mut s = String::from(
+            "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n",
+        );
+        for (t, f) in &self.entries {
+            s.push_str(&format!(
+                "    <DataSet timestep=\"{t:e}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                xml_escape(f)
+            ));
+        }
+        s.push_str("  </Collection>\n</VTKFile>\n");
+        let tmp = path.with_extension("pvd.tmp");
+        std::fs::write(&tmp, s).map_err(|e| io_err(path, e))?;
+        std::fs::rename(&tmp, path).map_err(|e| io_err(path, e))
+    }
+}
+
+/// What [`record`] writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Recorder {
+    /// Particles: `<prefix>particles.<iter>.vtu`.
+    Particles,
+    /// Contacts: `<prefix>contacts.<iter>.vtp`.
+    Contacts,
+    /// Boundaries: `<prefix>boundaries.<iter>.vtu`.
+    Boundaries,
+}
+
+impl Recorder {
+    /// From SudoDEM's recorder names: `spheres` or `particles`, `contacts` (or `intr`),
+    /// `boundaries` (or `facets`, `walls`).
+    pub fn parse(name: &str) -> Result<Recorder, SimError> {
+        Ok(match name {
+            "spheres" | "particles" => Recorder::Particles,
+            "contacts" | "intr" => Recorder::Contacts,
+            "boundaries" | "facets" | "walls" => Recorder::Boundaries,
+            _ => {
+                return Err(SimError::range(
+                    "recorders",
+                    format!("'{name}'"),
+                    "must be among 'particles' ('spheres'), 'contacts', 'boundaries'",
+                ))
+            }
+        })
+    }
+    fn stem(self) -> &'static str {
+        match self {
+            Recorder::Particles => "particles",
+            Recorder::Contacts => "contacts",
+            Recorder::Boundaries => "boundaries",
+        }
+    }
+    fn ext(self) -> &'static str {
+        match self {
+            Recorder::Contacts => "vtp",
+            _ => "vtu",
+        }
+    }
+}
+
+/// Write the given recorders' files of this state, `<prefix><stem>.<iteration>.<ext>`, and
+/// add each to its collection `<prefix><stem>.pvd` at `time`. `prefix` is a path prefix
+/// (`out/vtk/run` gives `out/vtk/runparticles.100.vtu`). Returns the files written.
+pub fn record(
+    scene: &Scene<D3>,
+    prefix: &str,
+    iteration: u64,
+    time: Real,
+    recorders: &[Recorder],
+    resolution: usize,
+) -> Result<Vec<PathBuf>, SimError> {
+    check_resolution(resolution)?;
+    let mut out = vec![];
+    for &r in recorders {
+        let file = PathBuf::from(format!("{prefix}{}.{iteration}.{}", r.stem(), r.ext()));
+        match r {
+            Recorder::Particles => write_particles(scene, &file, resolution)?,
+            Recorder::Contacts => write_contacts(scene, &file)?,
+            Recorder::Boundaries => write_boundaries(scene, &file)?,
+        }
+        let pvd_path = PathBuf::from(format!("{prefix}{}.pvd", r.stem()));
+        let mut pvd = Pvd::load(&pvd_path);
+        let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        pvd.add(time, name);
+        pvd.write(&pvd_path)?;
+        out.push(file);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_a_closed_outward_surface() {
+        for r in 2..7 {
+            let d = directions(r);
+            let t = grid_triangles(r);
+            assert_eq!(d.len(), points_per_body(r));
+            assert_eq!(t.len(), triangles_per_body(r));
+            // Every edge is shared by exactly two triangles, in opposite directions.
+            let mut edges = std::collections::HashMap::new();
+            for tr in &t {
+                for k in 0..3 {
+                    *edges.entry((tr[k], tr[(k + 1) % 3])).or_insert(0) += 1;
+                }
+                let n = (d[tr[1]] - d[tr[0]]).cross(&(d[tr[2]] - d[tr[0]]));
+                let c = (d[tr[0]] + d[tr[1]] + d[tr[2]]) / 3.0;
+                assert!(n.dot(&c) > 0.0, "triangle {tr:?} points inwards at r = {r}");
+            }
+            for (&(a, b), &k) in &edges {
+                assert_eq!(k, 1);
+                assert_eq!(edges.get(&(b, a)), Some(&1));
+            }
+        }
+    }
+
+    #[test]
+    fn pvd_roundtrip_and_restart() {
+        let dir = std::env::temp_dir().join(format!("sudodem-pvd-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("a.pvd");
+        let _ = std::fs::remove_file(&p);
+        for (t, f) in [(0.0, "a.0.vtu"), (0.5, "a.5.vtu"), (1.0, "a.10.vtu")] {
+            let mut pvd = Pvd::load(&p);
+            pvd.add(t, f);
+            pvd.write(&p).unwrap();
+        }
+        assert_eq!(Pvd::load(&p).entries.len(), 3);
+        let mut pvd = Pvd::load(&p);
+        pvd.add(0.5, "a.5.vtu");
+        assert_eq!(pvd.entries, vec![(0.0, "a.0.vtu".to_string()), (0.5, "a.5.vtu".to_string())]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
