@@ -24,7 +24,7 @@ from sudodem import (
     O, utils, GJKCuboid, GJKParticleMat, PyRunner,
     ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
     Bo1_GJKParticle_Aabb, Bo1_Wall_Aabb, Ig2_Wall_GJKParticle_GJKParticleGeom,
-    Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys, GJKParticleLaw,
+    Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys, GJKParticleLaw, VTKRecorder,
 )
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -64,6 +64,9 @@ def run(theta_deg, beta):
         InteractionLoop([Ig2_Wall_GJKParticle_GJKParticleGeom()],
                         [Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys()], [GJKParticleLaw()]),
         NewtonIntegrator(damping=0.0, gravity=(g * math.sin(th), 0, -g * math.cos(th)), isSuperquadrics=4),
+        # ParaView time series of the cube and its contact (open <out>/vtk/slope*particles.pvd).
+        VTKRecorder(fileName=os.path.join(out, "vtk", "slope%d_beta%g_" % (theta_deg, beta)),
+                    iterPeriod=1000, recorders=["particles", "contacts"], resolution=6),
     ]
     O.dt = dt
     O.run(n_steps, True)

@@ -3,6 +3,7 @@
 # Writes <outdir>/energy.csv (time, kinetic energy, unbalanced force, contacts), the final
 # packing <outdir>/packing.csv (x y z r vx vy vz) and <outdir>/summary.json (packing fraction...).
 import json, math, os, random, sys
+import sudodem
 
 out = sys.argv[1] if len(sys.argv) > 1 else os.path.join("out", "deposition")
 os.makedirs(out, exist_ok=True)
@@ -39,6 +40,9 @@ O.engines = [
                     [RollingResistanceLaw(use_rolling_resistance=False)]),
     NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81), label="newton"),
     PyRunner(command="record()", iterPeriod=500, label="recorder"),
+    # ParaView time series: open <out>/vtk/depositionparticles.pvd (and ...contacts.pvd).
+    VTKRecorder(fileName=os.path.join(out, "vtk", "deposition"), iterPeriod=10000, recorders=["spheres", "contacts"],
+                resolution=4),
 ]
 O.dt = 1e-5
 O.run(100000, True)
@@ -60,3 +64,9 @@ summary = dict(n=len(zs), time=O.time, iterations=O.iter, kinetic_energy=utils.k
                packing_fraction_lower_80pct=vol / (L * L * h))
 json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=1)
 print(json.dumps(summary))
+# A POV-Ray render of the bed (needs the povray program).
+try:
+    sudodem.snapshot(os.path.join(out, "packing_pov.png"), width=800, height=600)
+    print("wrote", os.path.join(out, "packing_pov.png"))
+except RuntimeError as e:
+    print(e)

@@ -50,6 +50,8 @@ O.engines = [
     InteractionLoop([Ig2_Wall_GJKParticle_GJKParticleGeom(), Ig2_GJKParticle_GJKParticle_GJKParticleGeom()],
                     [Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys()], [GJKParticleLaw()]),
     NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.8), isSuperquadrics=4),
+    # ParaView time series: open <out>/vtk/gjkparticles.pvd (contacts, boundaries likewise).
+    VTKRecorder(fileName=os.path.join(out, "vtk", "gjk"), iterPeriod=5000, recorders=["all"], resolution=6),
 ]
 O.dt = 1e-5
 t0 = time.time()

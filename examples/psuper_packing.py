@@ -56,6 +56,8 @@ O.engines = [
                     [Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys()],
                     [PolySuperellipsoidLaw()]),
     NewtonIntegrator(damping=0.0, gravity=(0, 0, -g), isSuperquadrics=2, label="newton"),
+    # ParaView time series: open <out>/vtk/psuperparticles.pvd (contacts, boundaries likewise).
+    VTKRecorder(fileName=os.path.join(out, "vtk", "psuper"), iterPeriod=5000, recorders=["all"], resolution=8),
     PyRunner(command="record()", iterPeriod=500, label="recorder"),
 ]
 O.dt = 5e-5

@@ -38,6 +38,8 @@ O.engines = [
     InteractionLoop([Ig2_Wall_Superquadrics_SuperquadricsGeom(), Ig2_Superquadrics_Superquadrics_SuperquadricsGeom()],
                     [Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys()], [SuperquadricsLaw()]),
     NewtonIntegrator(damping=0.1, gravity=(0, 0, -9.8), isSuperquadrics=1),
+    # ParaView time series: open <out>/vtk/superparticles.pvd (contacts, boundaries likewise).
+    VTKRecorder(fileName=os.path.join(out, "vtk", "super"), iterPeriod=5000, recorders=["all"], resolution=8),
     PyRunner(command="log.write('%d,%g,%.9g,%d\\n' % (O.iter, O.time, utils.kineticEnergy(), O.interactions.countReal()))",
              iterPeriod=1000),
 ]
