@@ -61,3 +61,9 @@ summary = dict(n=len(grains), steps=O.iter, kinetic_energy=utils.kineticEnergy()
                bed_height_95pct=top, packing_fraction=phi, packing_fraction_lower_half=phi_lower)
 json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=1)
 print(json.dumps(summary))
+# A POV-Ray render of the final packing (needs the povray program).
+try:
+    sudodem.snapshot(os.path.join(out, "packing_pov.png"), width=800, height=900)
+    print("wrote", os.path.join(out, "packing_pov.png"))
+except RuntimeError as e:
+    print(e)
