@@ -407,6 +407,32 @@ impl<D: Dim> Scene<D> {
             .sum()
     }
 
+    /// Dynamic bodies that went through a one-sided wall: farther than their bounding radius on
+    /// the side that does not interact (`sense ≠ 0`), so they have left the box for good.
+    pub fn escaped_bodies(&self) -> Vec<usize> {
+        use crate::shape::ShapeSet;
+        let walls: Vec<(usize, Real, Real)> = self
+            .bodies
+            .iter()
+            .filter(|b| !b.erased)
+            .filter_map(|b| {
+                b.shape.as_wall().filter(|w| w.sense != 0).map(|w| (w.axis, b.state.pos.get(w.axis), w.sense as Real))
+            })
+            .collect();
+        if walls.is_empty() {
+            return vec![];
+        }
+        self.bodies
+            .iter()
+            .filter(|b| b.dynamic && !b.erased)
+            .filter(|b| {
+                let r = b.shape.bounding_radius().unwrap_or(0.0);
+                walls.iter().any(|&(k, p, s)| (b.state.pos.get(k) - p) * s < -r)
+            })
+            .map(|b| b.id)
+            .collect()
+    }
+
     /// The energies of `O.energy`: translational and rotational kinetic energy of the dynamic
     /// bodies (`kinTrans`, `kinRot`), gravitational potential `−Σ m g·x` with the gravity of the
     /// first integrator (`gravPotential`), elastic energy stored in the contact springs

@@ -506,7 +506,22 @@ impl Omega {
             use std::io::IsTerminal;
             let progress = !quiet && std::io::stderr().is_terminal();
             let h = self.h.clone();
-            return py.detach(move || drive(&h, target, true, progress));
+            let escaped_before = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies().len()) };
+            py.detach(move || drive(&h, target, true, progress))?;
+            let escaped = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies()) };
+            if escaped.len() > escaped_before {
+                let ids: Vec<String> = escaped.iter().take(10).map(|i| format!("#{i}")).collect();
+                let msg = format!(
+                    "{} dynamic bod{} went through a one-sided wall and left the box ({}{}): a time step too \
+                     large for the contact stiffness, or a wall on the wrong side?",
+                    escaped.len(),
+                    if escaped.len() == 1 { "y" } else { "ies" },
+                    ids.join(", "),
+                    if escaped.len() > 10 { ", ..." } else { "" }
+                );
+                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+            }
+            return Ok(());
         }
         let h = self.h.clone();
         let t = std::thread::spawn(move || {

@@ -86,6 +86,8 @@ pub trait ShapeSet<D: Dim>: Clone + Debug + Send + Sync + Serialize + Deserializ
     fn bounding_radius(&self) -> Option<Real> {
         self.radius()
     }
+    /// The wall, for wall shapes.
+    fn as_wall(&self) -> Option<&Wall>;
     /// Shape colour (RGB in 0..1).
     fn color(&self) -> [Real; 3];
     /// Set the shape colour.
@@ -155,6 +157,12 @@ pub enum Shape2 {
 }
 
 impl ShapeSet<D3> for Shape3 {
+    fn as_wall(&self) -> Option<&Wall> {
+        match self {
+            Shape3::Wall(w) => Some(w),
+            _ => None,
+        }
+    }
     fn kind(&self) -> ShapeKind {
         match self {
             Shape3::Sphere(_) => ShapeKind::Sphere,
@@ -225,6 +233,12 @@ impl ShapeSet<D3> for Shape3 {
 }
 
 impl ShapeSet<D2> for Shape2 {
+    fn as_wall(&self) -> Option<&Wall> {
+        match self {
+            Shape2::Wall(w) => Some(w),
+            _ => None,
+        }
+    }
     fn kind(&self) -> ShapeKind {
         match self {
             Shape2::Disk(_) => ShapeKind::Disk,

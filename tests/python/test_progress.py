@@ -9,6 +9,8 @@ import sys
 
 import pytest
 
+import sudodem
+
 from sudodem import O, utils
 
 SCRIPT = r"""
@@ -24,14 +26,15 @@ O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall
              NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81))]
 O.dt = 1e-5
 import time
-t0 = time.time()
 n = 2000
-while True:  # size the run to last ~2 s on this machine
+while True:  # size the run to last ~3 s on this machine (the bar appears after 1 s)
+    t0 = time.time()
     O.run(n, True, quiet=True)
-    if time.time() - t0 > 0.3:
+    el = time.time() - t0
+    if el > 0.3:
         break
     n *= 2
-steps = int(n * 2.0 / max(time.time() - t0, 1e-3))
+steps = int(n * 3.0 / el)
 O.run(steps, True, quiet=QUIET)
 print("done", O.iter)
 """
@@ -85,3 +88,25 @@ def test_time_step_above_the_stability_estimate_is_logged(caplog):
     with caplog.at_level(logging.WARNING, logger="sudodem"):
         O.run(1, True)
     assert "stability estimate" not in caplog.text
+
+
+def test_body_through_a_one_sided_wall_is_logged(caplog):
+    from sudodem import FrictMat, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator
+    from sudodem import Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys
+    from sudodem import Law2_ScGeom_FrictPhys_CundallStrack
+    O.materials.append(FrictMat(young=1e5, density=2650))
+    O.bodies.append(utils.wall(0, axis=2, sense=1))
+    fast = utils.sphere((0, 0, 0.02), 0.01)
+    fast.state.vel = (0, 0, -50.0)  # far too fast for the soft contact: it tunnels through the floor
+    O.bodies.append(fast)
+    O.bodies.append(utils.sphere((0.3, 0, 0.02), 0.01))
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                 InteractionLoop([Ig2_Wall_Sphere_ScGeom(), sudodem.Ig2_Sphere_Sphere_ScGeom()],
+                                 [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 NewtonIntegrator(damping=0.0, gravity=(0, 0, -9.81))]
+    O.dt = 1e-4
+    with caplog.at_level(logging.WARNING, logger="sudodem"):
+        O.run(200, True)
+    assert "1 dynamic body went through a one-sided wall" in caplog.text and "#1" in caplog.text
+    assert O.bodies[1].state.pos[2] < -0.01 and O.bodies[2].state.pos[2] > 0
