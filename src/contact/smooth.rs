@@ -19,18 +19,7 @@ pub fn smooth_pair(
     algo: Algorithm,
 ) -> (Option<Touch<D3>>, QueryStats) {
     let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
-    let c0 = match warm {
-        Some(n) if n.norm_squared() > 0.5 => *n,
-        _ => {
-            let d = b.centre - a.centre;
-            let l = d.norm();
-            if l > 0.0 {
-                d / l
-            } else {
-                Vec3::x()
-            }
-        }
-    };
+    let c0 = a.start_normal(b, warm);
     let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink);
     let stats = QueryStats {
         iterations: out.iterations,

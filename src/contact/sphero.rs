@@ -35,18 +35,7 @@ pub(crate) fn pressure_centre(b: &Placed, kern: &crate::shape::GjkKernel, c: &Ve
 /// Contact of two placed sphero-shapes (A is body 1; a facet is always A). `warm` is the normal
 /// of the previous step (from A to B); without it GJK starts from the line of centres.
 pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch<D3>>, QueryStats) {
-    let c0 = match warm {
-        Some(n) if n.norm_squared() > 0.5 => *n,
-        _ => {
-            let d = b.centre - a.centre;
-            let l = d.norm();
-            if l > 0.0 {
-                d / l
-            } else {
-                Vec3::z()
-            }
-        }
-    };
+    let c0 = a.start_normal(b, warm);
     let (ma, mb) = (a.margin, b.margin);
     let scale = a.bound + b.bound;
     let set = GjkSettings { rel_tol: 1e-12, separation: ma + mb, abs_tol: 1e-12 * scale, max_iterations: 128 };

@@ -99,6 +99,24 @@ impl<'a> Placed<'a> {
         }
     }
 
+    /// The initial normal guess of a query of `self` (body 1) against `other`: the previous
+    /// step's normal `warm` when there is one (Algorithm 1's cached angles), else the unit line of
+    /// mass centres (`x` for coincident centres).
+    pub fn start_normal(&self, other: &Placed, warm: Option<&Vec3>) -> Vec3 {
+        match warm {
+            Some(n) if n.norm_squared() > 0.5 => *n,
+            _ => {
+                let d = other.centre - self.centre;
+                let l = d.norm();
+                if l > 0.0 {
+                    d / l
+                } else {
+                    Vec3::x()
+                }
+            }
+        }
+    }
+
     /// World support point of the kernel along `n` (the shape without its [`Placed::margin`]).
     #[inline]
     pub fn kernel_support(&self, n: &Vec3) -> Vec3 {

@@ -151,10 +151,9 @@ impl GjkParticle {
             check_positive("radius", r)?;
         }
         let mass = kernel.mass_properties();
-        let c = mass.centre;
         let kernel_bound = match &kernel {
             GjkKernel::Sphere(r) => *r,
-            GjkKernel::Polyhedron(p) => p.vertices().iter().map(|v| (v - c).norm()).fold(0.0, Real::max),
+            GjkKernel::Polyhedron(p) => p.bounding_radius(),
             GjkKernel::Cone(k) => k.bounding_radius(),
             GjkKernel::Cylinder(k) => k.bounding_radius(),
             GjkKernel::Cuboid(k) => k.bounding_radius(),
