@@ -44,7 +44,7 @@ fn scene() -> Scene<D3> {
     }
     s.add_engine(Engine::ForceResetter);
     s.add_engine(Engine::Collider(InsertionSortCollider::new(
-        vec![BoundFunctor::PolySuperellipsoid, BoundFunctor::Wall],
+        vec![BoundFunctor(ShapeKind::PolySuperellipsoid), BoundFunctor(ShapeKind::Wall)],
         0.01,
     )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(

@@ -25,7 +25,7 @@ use sudodem::prelude::*;
 #[path = "../benches/common/s1.rs"]
 mod s1;
 use s1::{build, read_state, DEFAULT_STATE};
-use sudodem::shape::ShapeSet;
+use sudodem::shape::ShapeGeometry;
 
 const R: Real = 0.005;
 
@@ -192,7 +192,7 @@ fn write_state(s: &Scene<D3>, path: &str) {
             p.x,
             p.y,
             p.z,
-            b.shape.radius().unwrap_or(0.0),
+            b.shape.equivalent_radius().unwrap_or(0.0),
             v.x,
             v.y,
             v.z,

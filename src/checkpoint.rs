@@ -118,7 +118,7 @@ pub fn load<D: Dim>(bytes: &[u8]) -> Result<(Scene<D>, Vec<u8>), SimError> {
 /// body that does not exist): time step and time, materials, every body's state, material, mass,
 /// orientation and shape (finite positive size, finite box), and the interactions' body ids.
 fn validate_loaded<D: Dim>(s: &Scene<D>) -> Result<(), SimError> {
-    use crate::shape::ShapeSet;
+    use crate::shape::{ShapeGeometry, ShapeSet};
     if !(s.dt.is_finite() && s.dt > 0.0) {
         return Err(SimError::range("dt", s.dt, "must be a finite number > 0"));
     }
@@ -157,7 +157,7 @@ fn validate_loaded<D: Dim>(s: &Scene<D>) -> Result<(), SimError> {
             }
             continue;
         }
-        for (what, r) in [("radius", b.shape.radius()), ("bounding radius", b.shape.bounding_radius())] {
+        for (what, r) in [("radius", b.shape.equivalent_radius()), ("bounding radius", b.shape.bounding_radius())] {
             if let Some(r) = r {
                 if !(r.is_finite() && r > 0.0) {
                     return Err(bad(format!("shape {what} {r} must be a finite number > 0")));

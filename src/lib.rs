@@ -11,6 +11,7 @@
 //! ([`engine::NewtonIntegrator`]) → periodic engines.
 
 pub mod body;
+pub mod bounding_volume;
 pub mod checkpoint;
 pub mod collider;
 pub mod contact;
@@ -39,5 +40,8 @@ pub mod prelude {
     pub use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
     pub use crate::math::{Dim, Linear, Quat, Real, Vec2, Vec3, D2, D3};
     pub use crate::scene::Scene;
-    pub use crate::shape::{PolySuperellipsoid, Shape2, Shape3, ShapeKind, Sphere, Superellipsoid, Wall};
+    pub use crate::shape::{
+        ContactClass, PolySuperellipsoid, Shape2, Shape3, ShapeGeometry, ShapeKind, ShapeSet, Solid, Sphere, Superellipsoid,
+        SupportMap, Wall,
+    };
 }

@@ -7,7 +7,7 @@ use crate::interaction::Interactions;
 use crate::material::Material;
 use crate::math::{Dim, Linear, Real};
 use crate::parallel;
-use crate::shape::ShapeSet;
+use crate::shape::ShapeGeometry;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -405,7 +405,7 @@ impl<D: Dim> Scene<D> {
     /// Dynamic bodies that went through a one-sided wall: farther than their bounding radius on
     /// the side that does not interact (`sense ≠ 0`), so they have left the box for good.
     pub fn escaped_bodies(&self) -> Vec<usize> {
-        use crate::shape::ShapeSet;
+        use crate::shape::{ShapeGeometry, ShapeSet};
         let walls: Vec<(usize, Real, Real)> = self
             .bodies
             .iter()
@@ -493,6 +493,6 @@ impl<D: Dim> Scene<D> {
 
     /// Bodies with a shape of finite extent (for statistics).
     pub fn finite_bodies(&self) -> impl Iterator<Item = &Body<D>> {
-        self.bodies.iter().filter(|b| b.shape.radius().is_some())
+        self.bodies.iter().filter(|b| b.shape.equivalent_radius().is_some())
     }
 }

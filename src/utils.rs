@@ -113,7 +113,7 @@ pub fn wall2(position: Real, axis: usize, sense: i32, mat: usize) -> Result<Body
 /// side. Spheres, superellipsoids and poly-superellipsoids (inside–outside function of Eqs. 6–8
 /// ≤ 1) and GJK particles (kernel and margin) count; walls and facets do not.
 pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) -> Result<Real, SimError> {
-    use crate::shape::ShapeSet;
+    use crate::shape::{ShapeGeometry, Solid};
     if !(1..=2000).contains(&resolution) {
         return Err(SimError::range("resolution", resolution, "must be in 1..=2000"));
     }

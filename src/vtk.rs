@@ -11,12 +11,12 @@
 //! The XML files are laid out by the `vtkio` crate (inline base64-encoded binary arrays, a
 //! `UInt64` size header); the `.pvd` collection is plain XML written here.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::contact::support::Placed;
 use crate::error::SimError;
 use crate::math::{Real, Vec3, D3};
 use crate::scene::Scene;
-use crate::shape::{Shape3, ShapeSet};
+use crate::shape::{Shape3, ShapeGeometry, ShapeSet};
 use std::path::{Path, PathBuf};
 use vtkio::model::{
     Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, PolyDataPiece, UnstructuredGridPiece, Version,

@@ -70,12 +70,12 @@ fn scene() -> Scene<D3> {
     s.add_engine(Engine::ForceResetter);
     s.add_engine(Engine::Collider(InsertionSortCollider::new(
         vec![
-            BoundFunctor::GjkParticle,
-            BoundFunctor::Superquadrics,
-            BoundFunctor::PolySuperellipsoid,
-            BoundFunctor::Sphere,
-            BoundFunctor::Wall,
-            BoundFunctor::Facet,
+            BoundFunctor(ShapeKind::GjkParticle),
+            BoundFunctor(ShapeKind::Superellipsoid),
+            BoundFunctor(ShapeKind::PolySuperellipsoid),
+            BoundFunctor(ShapeKind::Sphere),
+            BoundFunctor(ShapeKind::Wall),
+            BoundFunctor(ShapeKind::Facet),
         ],
         0.005,
     )));

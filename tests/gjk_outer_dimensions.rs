@@ -13,11 +13,13 @@
 //! - mass, volume, inertia and mass centre are the given shape's; bounds are the particle's;
 //! - too large margins are errors naming `margin`.
 
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use sudodem::prelude::*;
-use sudodem::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder, GjkKernel, GjkParticle, ShapeSet};
+use sudodem::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder, GjkKernel, GjkParticle};
 use sudodem::utils;
 
 type V = Vector3<f64>;
@@ -85,7 +87,7 @@ fn check_rounded(g: &GjkParticle, m: f64, given: &Given) {
         let n = random_unit(&mut rng);
         far = far.max((g.support(&n) - mc).norm());
     }
-    let bound = g.bounding_radius_about_mass_centre();
+    let bound = g.bounding_radius().unwrap();
     assert!(far <= bound + tol && far >= 0.99 * bound, "{}: bound {bound} vs sampled {far}", given.name);
 }
 
@@ -323,7 +325,7 @@ fn ball_is_the_given_ball() {
         let n = random_unit(&mut rng);
         assert!((g.support(&n).dot(&n) - r).abs() < 1e-15);
     }
-    assert!((g.bounding_radius_about_mass_centre() - r).abs() < 1e-15);
+    assert!((g.bounding_radius().unwrap() - r).abs() < 1e-15);
     assert!((g.volume() - 4.0 / 3.0 * std::f64::consts::PI * r.powi(3)).abs() < 1e-15);
     // All margin: a point kernel.
     assert_eq!(GjkParticle::new(GjkKernel::Sphere(r), r).unwrap().kernel(), &GjkKernel::Sphere(0.0));
@@ -352,9 +354,9 @@ fn mass_is_the_given_shapes() {
     let bb = b.shape.aabb(&b.state.pos, &b.state.ori);
     assert!(bb.min.z.abs() < 1e-17 && (bb.max.z - 0.01).abs() < 1e-17, "{bb:?}");
     let bound = 0.0045 * 3f64.sqrt() + 0.0005;
-    assert!((cube.bounding_radius_about_mass_centre() - bound).abs() < 1e-17);
+    assert!((cube.bounding_radius().unwrap() - bound).abs() < 1e-17);
     // The equivalent radius is the sphere of the given volume.
-    assert!((cube.equivalent_radius() - (0.75e-6 / std::f64::consts::PI).cbrt()).abs() < 1e-17);
+    assert!((cube.equivalent_radius().unwrap() - (0.75e-6 / std::f64::consts::PI).cbrt()).abs() < 1e-17);
     // Every kind: the given shape's volume whatever the margin.
     let vol = |k: GjkKernel, m: f64| GjkParticle::new(k, m).unwrap().volume();
     let pi = std::f64::consts::PI;

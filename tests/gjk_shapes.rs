@@ -2,6 +2,8 @@
 //! over dense surface samples, mass properties against closed forms and against Monte Carlo
 //! integration of the solid as defined by its inside test (independent of the closed forms).
 
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

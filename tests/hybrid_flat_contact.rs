@@ -14,6 +14,8 @@
 
 mod common_contact;
 
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use common_contact::{angle, Placed as RefPlaced, RefShape, Reference, SqShape, V3};
 use sudodem::contact::{query, Algorithm, Touch};
 use sudodem::math::{Quat, Vec3, D3};

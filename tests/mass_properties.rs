@@ -23,6 +23,8 @@
 //! swapped eps, products with the wrong sign, the rotation inverted, the first moment scaled
 //! by 1 + 2e-6. The crate agrees with the reference to about 1e-14.
 
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

@@ -62,7 +62,7 @@ fn frict(young: Real, poisson: Real, friction_angle: Real, betan: Real, betas: R
 /// ForceResetter, collider, interaction loop (SphereSphere + WallSphere), Newton without damping.
 fn add_engines(s: &mut Scene<D3>, phys: PhysFunctor, law: LawFunctor, gravity: [Real; 3]) {
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor::Sphere, BoundFunctor::Wall], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
         vec![phys],
@@ -419,7 +419,7 @@ fn mask_against_a_wall() {
         let id = s.add_body(sudodem::utils::sphere(&s, [0.0, 0.0, 1.2 * r], r, mat).unwrap()).unwrap();
         s.add_engine(Engine::ForceResetter);
         s.add_engine(Engine::Collider(InsertionSortCollider::new(
-            vec![BoundFunctor::Sphere, BoundFunctor::Wall],
+            vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
             -0.5,
         )));
         s.add_engine(Engine::InteractionLoop(InteractionLoop::new(

@@ -10,6 +10,8 @@
 //! scaling algebra); curvatures are checked against closed forms (sphere, ellipsoid) and against the
 //! first and second fundamental forms of the parametric surface by finite differences.
 
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::Matrix3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

@@ -13,7 +13,7 @@ use crate::error::SimError;
 use crate::interaction::Interactions;
 use crate::math::{Dim, Linear, Real};
 use crate::parallel;
-use crate::shape::ShapeSet;
+use crate::shape::ShapeGeometry;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
@@ -207,8 +207,9 @@ impl InsertionSortCollider {
             }
             r.ori = D::rot_to_arr(&body.state.ori);
             r.sweep = sweep;
-            r.radius = match body.shape.kind() {
-                crate::shape::ShapeKind::Sphere | crate::shape::ShapeKind::Disk => 0.0,
+            // A ball's box does not change when it spins.
+            r.radius = match body.shape.contact_class() {
+                crate::shape::ContactClass::Ball => 0.0,
                 _ => body.shape.bounding_radius().unwrap_or(Real::INFINITY),
             };
         }
@@ -273,7 +274,7 @@ impl InsertionSortCollider {
                 st.is_inf[b] = true;
                 st.infinite.push(b as u32);
             }
-            if let Some(r) = body.shape.radius() {
+            if let Some(r) = body.shape.equivalent_radius() {
                 min_r = min_r.min(r);
             }
         }
@@ -360,7 +361,7 @@ impl InsertionSortCollider {
 /// otherwise the smaller id first).
 fn insert_ordered<D: Dim>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32) {
     let (ka, kb) = (bodies[a as usize].shape.kind(), bodies[b as usize].shape.kind());
-    let a_first = match (crate::contact::first_rank(ka), crate::contact::first_rank(kb)) {
+    let a_first = match (ka.first_rank(), kb.first_rank()) {
         (ra, rb) if ra != rb => ra < rb,
         _ => a < b,
     };

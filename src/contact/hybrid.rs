@@ -18,6 +18,7 @@ use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};
 use crate::contact::pcn::{pcn, pcn_from, tangents, Outcome, PcnOutput, PcnSettings};
 use crate::contact::support::Placed;
 use crate::math::{Real, Vec3};
+use crate::shape::ShapeGeometry;
 use serde::{Deserialize, Serialize};
 
 /// The erosion margin of a shape as a fraction of its smallest half-length.
@@ -71,8 +72,8 @@ pub fn eroded_gjk(a: &Placed, b: &Placed, c0: &Vec3) -> PcnOutput {
     if !(est > 0.0) {
         return start;
     }
-    let da = (0.6 * est).min(MARGIN_FRACTION * a.min_size);
-    let db = (0.6 * est).min(MARGIN_FRACTION * b.min_size);
+    let da = (0.6 * est).min(MARGIN_FRACTION * a.shape.smallest_half_length());
+    let db = (0.6 * est).min(MARGIN_FRACTION * b.shape.smallest_half_length());
     let sa = |n: &Vec3| a.support(n) - n * (da / n.norm());
     let sb = |n: &Vec3| b.support(n) - n * (db / n.norm());
     let set = GjkSettings { rel_tol: 1e-10, separation: da + db, abs_tol: 1e-12 * (da + db), max_iterations: 64 };

@@ -10,6 +10,7 @@
 //! - GJK particles (kernel + margin) with any support-map shape and facets: GJK on the kernels,
 //!   Eq. (30), EPA when the kernels overlap ([`sphero`], [`epa`]).
 
+mod dispatch;
 pub mod epa;
 pub mod gjk;
 pub mod hybrid;
@@ -21,6 +22,7 @@ mod stats;
 pub mod support;
 mod wall_sphere;
 
+pub use dispatch::{pair_algorithm, PairAlgorithm};
 pub use hybrid::Algorithm;
 pub use sphere_sphere::sphere_sphere;
 pub use stats::{ContactStats, StatsSink};
@@ -28,8 +30,8 @@ pub use wall_sphere::wall_sphere;
 
 use crate::body::State;
 use crate::math::{Dim, Quat, Real, Vec3, D2, D3};
-use crate::shape::{Shape2, Shape3, ShapeKind, ShapeSet};
-use support::Placed;
+use crate::shape::{Shape2, Shape3, ShapeGeometry};
+use support::{Placed, Pose};
 
 /// Result of a narrow-phase query on a touching pair.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,19 +101,10 @@ pub trait NarrowPhase<D: Dim> {
     ) -> (Option<Touch<D>>, Option<QueryStats>);
 }
 
-/// Rank deciding which body of a pair is body 1 (lower rank first): unbounded shapes such
-/// as walls come first, as SudoDEM's `Ig2_Wall_*` functors expect.
-pub fn first_rank(k: ShapeKind) -> u8 {
-    match k {
-        ShapeKind::Wall | ShapeKind::Facet => 0,
-        _ => 1,
-    }
-}
-
 impl NarrowPhase<D3> for Shape3 {
     #[inline]
     fn needs_pose(shape: &Self) -> bool {
-        shape.mass_properties().is_some() || matches!(shape, Shape3::Facet(_))
+        Pose::needed(shape)
     }
     #[inline]
     fn pose(shape: &Self, state: &State<D3>) -> support::Pose {
@@ -127,31 +120,33 @@ impl NarrowPhase<D3> for Shape3 {
         pose_b: &support::Pose,
         q: &PairQuery<D3>,
     ) -> (Option<Touch<D3>>, Option<QueryStats>) {
-        match (a, b) {
-            (Shape3::Sphere(s1), Shape3::Sphere(s2)) => {
+        let Some(algo) = pair_algorithm(a.contact_class(), b.contact_class()) else { return (None, None) };
+        match (algo, a, b) {
+            (PairAlgorithm::SphereSphere, Shape3::Sphere(s1), Shape3::Sphere(s2)) => {
                 (sphere_sphere::<D3>(s1.radius, &sa.pos, s2.radius, &sb.pos), None)
             }
-            (Shape3::Wall(w), Shape3::Sphere(s)) => (wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos), None),
-            (Shape3::Wall(w), _) => match Placed::with_pose(b, &sb.pos, pose_b) {
+            (PairAlgorithm::WallSphere, Shape3::Wall(w), Shape3::Sphere(s)) => {
+                (wall_sphere::<D3>(w, &sa.pos, s.radius, &sb.pos), None)
+            }
+            (PairAlgorithm::WallSupport, Shape3::Wall(w), _) => match Placed::with_pose(b, &sb.pos, pose_b) {
                 Some(pb) => (smooth::wall_smooth(w, &sa.pos, &pb), None),
                 None => (None, None),
             },
-            (Shape3::Facet(_), _) | (Shape3::GjkParticle(_), _) | (_, Shape3::GjkParticle(_)) => {
+            (PairAlgorithm::SweptKernels | PairAlgorithm::Smooth, _, _) => {
                 match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                     (Some(pa), Some(pb)) => {
-                        let (t, s) = sphero::sphero_pair(&pa, &pb, q.warm);
+                        let (t, s) = if algo == PairAlgorithm::SweptKernels {
+                            sphero::sphero_pair(&pa, &pb, q.warm)
+                        } else {
+                            smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo)
+                        };
                         (t, Some(s))
                     }
                     _ => (None, None),
                 }
             }
-            _ => match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
-                (Some(pa), Some(pb)) => {
-                    let (t, s) = smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo);
-                    (t, Some(s))
-                }
-                _ => (None, None),
-            },
+            // The classes of the table are those of the variants matched above.
+            _ => (None, None),
         }
     }
 }
@@ -201,7 +196,7 @@ pub fn query(
 ) -> (Option<Touch<D3>>, QueryStats) {
     let sa = State::<D3> { pos: *pos_a, ori: *ori_a, ..Default::default() };
     let sb = State::<D3> { pos: *pos_b, ori: *ori_b, ..Default::default() };
-    if first_rank(b.kind()) < first_rank(a.kind()) {
+    if b.kind().first_rank() < a.kind().first_rank() {
         // The functors take walls first: swap, then express the result from a to b again.
         let w = warm.map(|n| -n);
         let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));

@@ -4,7 +4,7 @@
 
 use super::hybrid::{self, Algorithm};
 use super::pcn::Outcome;
-use super::support::{Local, Placed};
+use super::support::Placed;
 use super::{QueryStats, Touch};
 use crate::math::{Linear, Real, Vec3, D3};
 use crate::shape::Wall;
@@ -66,13 +66,12 @@ pub fn wall_smooth(w: &Wall, pw: &Vec3, b: &Placed) -> Option<Touch<D3>> {
         return None;
     }
     let mut p = p;
-    if let Local::Kernel(kern) = b.local {
-        // A flat face pressed on the wall: act at the centre of pressure, not at whichever
-        // corner the support map picked (which would tip a cube resting on its face).
-        if let Some(c) = super::sphero::pressure_centre(b, kern, &normal, pw) {
-            // Keep the depth; move the point within the wall's plane.
-            p = c - normal * (normal.dot(&(c - p)));
-        }
+    // A flat face pressed on the wall: act at the centre of pressure, not at whichever corner
+    // the support map picked (which would tip a cube resting on its face). Shapes without face
+    // samples (smooth ones) keep the support point.
+    if let Some(c) = super::sphero::pressure_centre(b, &normal, pw) {
+        // Keep the depth; move the point within the wall's plane.
+        p = c - normal * (normal.dot(&(c - p)));
     }
     let point1 = p + normal * depth;
     Some(Touch { normal, depth, point1, point2: p, contact_point: (point1 + p) * 0.5, radii: [b.radius, b.radius] })

@@ -12,17 +12,18 @@
 
 use super::epa::{epa_penetration, EpaSettings};
 use super::gjk::{gjk_distance, GjkSettings, GjkStatus};
-use super::support::{Local, Placed};
+use super::support::Placed;
+use crate::shape::Shape3;
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
+use crate::shape::ShapeGeometry;
 
 /// Centre of pressure of the kernel of `b` pushed along `-c` against the plane through `on`
 /// (normal `c`, pointing to `b`): the kernel's boundary samples weighted by their reach
 /// `δ − (x − on)·c` into the margin zone; `None` when no sample reaches it.
-pub(crate) fn pressure_centre(b: &Placed, kern: &crate::shape::GjkKernel, c: &Vec3, on: &Vec3) -> Option<Vec3> {
+pub(crate) fn pressure_centre(b: &Placed, c: &Vec3, on: &Vec3) -> Option<Vec3> {
     let (mut sum, mut wsum) = (Vec3::zeros(), 0.0);
-    kern.for_each_sample(|x| {
-        let x = b.origin + b.rot * x;
+    b.for_each_face_sample(|x| {
         let w = b.margin - (x - on).dot(c);
         if w > 0.0 {
             sum += x * w;
@@ -63,7 +64,7 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
             contact_point: (point1 + point2) * 0.5,
             // A facet, like a wall, takes the particle's radius (its own size is that of a mesh
             // triangle, which must not change the contact stiffness or the rolling radius).
-            radii: if matches!(a.local, Local::Triangle(_)) { [b.radius, b.radius] } else { [a.radius, b.radius] },
+            radii: if a.shape.kind().is_boundary() { [b.radius, b.radius] } else { [a.radius, b.radius] },
         })
     };
     match g.status {
@@ -74,13 +75,13 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
             }
             let c = -g.v / g.v.norm();
             let (mut p1, mut p2) = (g.pa + c * ma, g.pb - c * mb);
-            if let (Local::Triangle(f), Local::Kernel(kern)) = (a.local, b.local) {
+            if let Shape3::Facet(f) = a.shape {
                 // A flat face of the particle on the facet: GJK's witness points are any pair of
                 // the two parallel faces; act at the centre of pressure instead (the kernel's
                 // boundary points weighted by how far they reach into the margin zone), which
                 // keeps a particle resting on its face from being tipped.
                 if (a.rot * f.normal()).dot(&c).abs() > 1.0 - 1e-9 {
-                    if let Some(cp) = pressure_centre(b, kern, &c, &g.pa) {
+                    if let Some(cp) = pressure_centre(b, &c, &g.pa) {
                         p2 = cp - c * (c.dot(&(cp - g.pb)) + mb);
                         p1 = p2 + c * (ma + mb - g.distance);
                     }
@@ -90,7 +91,7 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
         }
         _ => {
             // The kernels overlap.
-            if let Local::Triangle(f) = a.local {
+            if let Shape3::Facet(f) = a.shape {
                 let nf = a.rot * f.normal();
                 let c = if (b.centre - a.origin).dot(&nf) >= 0.0 { nf } else { -nf };
                 stats.support_calls += 1;

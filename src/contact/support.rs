@@ -7,44 +7,27 @@
 //! `p(n) = T⁻¹ S(T n) + r` (Eq. 14).
 
 use crate::math::{Quat, Real, Vec3};
-use crate::shape::{Facet, GjkKernel, PolySuperellipsoid, Shape3, Superellipsoid};
+use crate::shape::{ContactClass, Shape3, ShapeGeometry};
 use nalgebra::Matrix3;
-
-/// The local shape of a [`Placed`] support map.
-#[derive(Clone, Copy, Debug)]
-pub enum Local<'a> {
-    /// A ball of this radius about the origin.
-    Ball(Real),
-    /// A superellipsoid (Eq. 6), support of Eq. (37).
-    Superellipsoid(&'a Superellipsoid),
-    /// A poly-superellipsoid (Eqs. 7–8), support of Eqs. (24), (37).
-    PolySuperellipsoid(&'a PolySuperellipsoid),
-    /// The kernel of a GJK particle (Eqs. 31–33, polyhedra); the particle adds its margin.
-    Kernel(&'a GjkKernel),
-    /// A triangular facet.
-    Triangle(&'a Facet),
-}
 
 /// A convex shape placed in the world: `p(n) = R S(Rᵀ n) + origin` (Eq. 14 with `R = T⁻¹`).
 #[derive(Clone, Copy, Debug)]
 pub struct Placed<'a> {
-    /// The shape in its own frame.
-    pub local: Local<'a>,
+    /// The shape (its support map in its own frame, [`crate::shape::SupportMap`]).
+    pub shape: &'a Shape3,
     /// World position of the shape frame's origin.
     pub origin: Vec3,
     /// Rotation matrix shape frame → world.
     pub rot: Matrix3<Real>,
     /// World position of the body (its mass centre), the reference of the centre-line direction.
     pub centre: Vec3,
-    /// Radius of a ball about `centre` enclosing the shape.
+    /// Radius of a ball about `centre` enclosing the shape ([`ShapeGeometry::bounding_radius`]).
     pub bound: Real,
-    /// Smallest half-length: the scale of the erosion margin of the hybrid's GJK stage.
-    pub min_size: Real,
     /// Radius of the sphere of equal volume (the radius the rolling law sees).
     pub radius: Real,
-    /// Radius of the sphere swept over the kernel (Eq. 30): a GJK particle's margin (plus its
-    /// ball kernel's radius), a sphere's radius (its kernel is the centre), 0 for the others
-    /// (their kernel is the whole shape).
+    /// Radius of the sphere swept over the kernel (Eq. 30, [`crate::shape::SupportMap::sweep_radius`]):
+    /// a GJK particle's margin (plus its ball kernel's radius), a sphere's radius (its kernel is
+    /// the centre), 0 for shapes whose kernel is the whole shape.
     pub margin: Real,
 }
 
@@ -65,18 +48,16 @@ impl Default for Pose {
 
 impl Pose {
     /// The placement of the shape frame of a body at `pos` (mass centre) with orientation `ori`
-    /// (principal axes); the body frame itself for shapes without mass properties (spheres).
+    /// (principal axes): [`Shape3::shape_pose`] as a rotation matrix.
     pub fn of(shape: &Shape3, pos: &Vec3, ori: &Quat) -> Pose {
-        if let Shape3::Facet(_) = shape {
-            return Pose { origin: *pos, rot: *ori.to_rotation_matrix().matrix() };
-        }
-        match shape.mass_properties() {
-            Some(mp) => {
-                let (o, q) = mp.shape_pose(pos, ori);
-                Pose { origin: o, rot: *q.to_rotation_matrix().matrix() }
-            }
-            None => Pose { origin: *pos, rot: *ori.to_rotation_matrix().matrix() },
-        }
+        let (o, q) = shape.shape_pose(pos, ori);
+        Pose { origin: o, rot: *q.to_rotation_matrix().matrix() }
+    }
+    /// Does a shape need its [`Pose`] placed per step? Not balls (their kernel is the centre)
+    /// nor walls (no support map).
+    #[inline]
+    pub fn needed(shape: &Shape3) -> bool {
+        !matches!(shape.contact_class(), ContactClass::Ball | ContactClass::HalfSpace)
     }
 }
 
@@ -84,18 +65,11 @@ impl<'a> Placed<'a> {
     /// World support point of the whole shape along `n` (non-zero): kernel plus margin.
     #[inline]
     pub fn support(&self, n: &Vec3) -> Vec3 {
-        match self.local {
-            Local::Ball(r) => self.origin + n * (r / n.norm()),
-            Local::Superellipsoid(s) => self.origin + self.rot * s.support(&self.rot.tr_mul(n)),
-            Local::PolySuperellipsoid(s) => self.origin + self.rot * s.support(&self.rot.tr_mul(n)),
-            Local::Kernel(_) | Local::Triangle(_) => {
-                let k = self.kernel_support(n);
-                if self.margin > 0.0 {
-                    k + n * (self.margin / n.norm())
-                } else {
-                    k
-                }
-            }
+        let k = self.kernel_support(n);
+        if self.margin > 0.0 {
+            k + n * (self.margin / n.norm())
+        } else {
+            k
         }
     }
 
@@ -120,12 +94,7 @@ impl<'a> Placed<'a> {
     /// World support point of the kernel along `n` (the shape without its [`Placed::margin`]).
     #[inline]
     pub fn kernel_support(&self, n: &Vec3) -> Vec3 {
-        match self.local {
-            Local::Ball(_) => self.origin,
-            Local::Kernel(k) => self.origin + self.rot * k.support(&self.rot.tr_mul(n)),
-            Local::Triangle(f) => self.origin + self.rot * f.support(&self.rot.tr_mul(n)),
-            _ => self.support(n),
-        }
+        self.shape.world_kernel_support(&self.origin, &self.rot, n)
     }
 
     /// Place a 3D shape whose body state is `pos` (mass centre), `ori` (principal axes).
@@ -134,61 +103,26 @@ impl<'a> Placed<'a> {
         Self::with_pose(shape, pos, &Pose::of(shape, pos, ori))
     }
 
-    /// Place a 3D shape with mass centre `pos` whose shape frame is at `pose` (see [`Pose::of`]).
+    /// Place a 3D shape with mass centre `pos` whose shape frame is at `pose` (see [`Pose::of`];
+    /// ignored for shapes that do not need one, [`Pose::needed`]).
     #[inline]
     pub fn with_pose(shape: &'a Shape3, pos: &Vec3, pose: &Pose) -> Option<Placed<'a>> {
-        match shape {
-            Shape3::Sphere(s) => Some(Placed {
-                local: Local::Ball(s.radius),
-                origin: *pos,
-                rot: Matrix3::identity(),
-                centre: *pos,
-                bound: s.radius,
-                min_size: s.radius,
-                radius: s.radius,
-                margin: s.radius,
-            }),
-            Shape3::Superellipsoid(s) => Some(Placed {
-                local: Local::Superellipsoid(s),
-                origin: pose.origin,
-                rot: pose.rot,
-                centre: *pos,
-                bound: s.bounding_radius_about_mass_centre(),
-                min_size: s.radii().min(),
-                radius: s.equivalent_radius(),
-                margin: 0.0,
-            }),
-            Shape3::PolySuperellipsoid(s) => Some(Placed {
-                local: Local::PolySuperellipsoid(s),
-                origin: pose.origin,
-                rot: pose.rot,
-                centre: *pos,
-                bound: s.bounding_radius_about_mass_centre(),
-                min_size: s.radii_plus().min().min(s.radii_minus().min()),
-                radius: s.equivalent_radius(),
-                margin: 0.0,
-            }),
-            Shape3::GjkParticle(s) => Some(Placed {
-                local: Local::Kernel(s.kernel()),
-                origin: pose.origin,
-                rot: pose.rot,
-                centre: *pos,
-                bound: s.bounding_radius_about_mass_centre(),
-                min_size: s.equivalent_radius(),
-                radius: s.equivalent_radius(),
-                margin: s.margin() + s.kernel().round_radius(),
-            }),
-            Shape3::Facet(f) => Some(Placed {
-                local: Local::Triangle(f),
-                origin: pose.origin,
-                rot: pose.rot,
-                centre: *pos,
-                bound: f.bounding_radius(),
-                min_size: 0.0,
-                radius: f.bounding_radius(),
-                margin: 0.0,
-            }),
-            Shape3::Wall(_) => None,
-        }
+        let bound = shape.bounding_radius()?;
+        let (origin, rot) = if Pose::needed(shape) { (pose.origin, pose.rot) } else { (*pos, Matrix3::identity()) };
+        Some(Placed {
+            shape,
+            origin,
+            rot,
+            centre: *pos,
+            bound,
+            radius: shape.equivalent_radius().unwrap_or(bound),
+            margin: shape.sweep_radius(),
+        })
+    }
+
+    /// Call `f` on the world positions of the kernel's face samples
+    /// ([`crate::shape::Convex3::for_each_face_sample`]).
+    pub fn for_each_face_sample(&self, mut f: impl FnMut(Vec3)) {
+        self.shape.for_each_face_sample(&mut |x| f(self.origin + self.rot * x));
     }
 }

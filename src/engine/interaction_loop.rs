@@ -11,7 +11,7 @@ use crate::material::{Material, MaterialKind};
 use crate::math::{Dim, Linear, Real};
 use crate::parallel;
 use crate::scene::{ContactForce, Scene};
-use crate::shape::{ShapeKind, ShapeSet};
+use crate::shape::{ShapeGeometry, ShapeKind};
 use serde::{Deserialize, Serialize};
 
 /// The interaction loop with its functors (SudoDEM `InteractionLoop([Ig2...],[Ip2...],[Law2...])`).
@@ -41,17 +41,6 @@ pub struct InteractionLoop {
     stats: StatsSink,
 }
 
-/// Every shape kind, in index order.
-const KINDS: [ShapeKind; ShapeKind::COUNT] = [
-    ShapeKind::Sphere,
-    ShapeKind::Disk,
-    ShapeKind::Wall,
-    ShapeKind::Superellipsoid,
-    ShapeKind::PolySuperellipsoid,
-    ShapeKind::GjkParticle,
-    ShapeKind::Facet,
-];
-
 const PAR_MIN: usize = 512;
 
 impl InteractionLoop {
@@ -79,7 +68,7 @@ impl InteractionLoop {
         for g in self.geom_functors.iter().rev() {
             for (i, row) in t.iter_mut().enumerate() {
                 for (j, x) in row.iter_mut().enumerate() {
-                    if g.handles(KINDS[i], KINDS[j]) {
+                    if g.handles(ShapeKind::ALL[i], ShapeKind::ALL[j]) {
                         *x = g.algorithm();
                     }
                 }
@@ -122,7 +111,7 @@ impl InteractionLoop {
         let mut kinds: Vec<(ShapeKind, usize, usize, bool, bool)> = Vec::new();
         for b in bodies.iter().filter(|b| b.bounded) {
             let k = b.shape.kind();
-            let unb = b.shape.radius().is_none();
+            let unb = b.shape.equivalent_radius().is_none();
             match kinds.iter_mut().find(|e| e.0 == k) {
                 Some(e) => {
                     e.2 += 1;
@@ -350,7 +339,7 @@ fn update_interaction<D: Dim>(
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
             i.contact.insert(Box::new(Contact {
-                phys: pf.make::<D>(m1, m2, t.radii, matches!(k1, ShapeKind::Wall | ShapeKind::Facet)),
+                phys: pf.make::<D>(m1, m2, t.radii, k1.is_boundary()),
                 geom,
                 iter_made_real: iter,
             }))

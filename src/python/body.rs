@@ -1,6 +1,8 @@
 //! `Body`, `State` and shape objects. A body object either owns its data (made by
 //! `utils.sphere(...)` and not yet appended) or is a view on body `id` of a scene.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
 use crate::body::{Body, State};
 use crate::math::{Dim, Linear, D2, D3};
@@ -406,7 +408,7 @@ pub struct PyWall {
 }
 
 fn radius_of<D: Dim>(b: &Body<D>) -> PyResult<f64> {
-    b.shape.radius().ok_or_else(|| PyValueError::new_err("shape has no radius"))
+    b.shape.equivalent_radius().ok_or_else(|| PyValueError::new_err("shape has no radius"))
 }
 
 macro_rules! ball_shape {
@@ -526,7 +528,7 @@ pub fn finish_body<D: Dim>(
 /// an aspect ratio of 1e10 loses a moment of inertia): refuse it here, naming what went wrong,
 /// instead of letting a body with NaN or zero inertia into a scene.
 fn check_mass<D: Dim>(b: &Body<D>) -> PyResult<()> {
-    use crate::shape::ShapeSet;
+    use crate::shape::ShapeGeometry;
     let k = b.shape.kind();
     if matches!(k, crate::shape::ShapeKind::Wall | crate::shape::ShapeKind::Facet) {
         return Ok(());

@@ -3,6 +3,8 @@
 //! `highlight` on every shape. Display attributes are stored with the body (colour in the shape,
 //! the two flags on the body) and used by the VTK and POV-Ray writers; they never change physics.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::body::BodyInner;
 use super::handle::AnyScene;
 use crate::math::{D2, D3};

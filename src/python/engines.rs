@@ -1,9 +1,12 @@
 //! Engines and functors seen from Python. Functors are plain values; engines either own their
 //! data (before `O.engines = [...]`) or are views on an engine of the scene.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::handle::SceneHandle;
 use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
 use crate::collider::BoundFunctor as RBound;
+use crate::shape::ShapeKind;
 use crate::engine::{Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
 use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
@@ -111,11 +114,11 @@ functor_class!(
     Bo1SphereAabb,
     "Bo1_Sphere_Aabb",
     PyBoundFunctor,
-    PyBoundFunctor { f: RBound::Sphere },
+    PyBoundFunctor { f: RBound(ShapeKind::Sphere) },
     ["aabbEnlargeFactor"]
 );
-functor_class!(Bo1WallAabb, "Bo1_Wall_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Wall }, []);
-functor_class!(Bo1DiskAabb, "Bo1_Disk_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Disk }, []);
+functor_class!(Bo1WallAabb, "Bo1_Wall_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Wall) }, []);
+functor_class!(Bo1DiskAabb, "Bo1_Disk_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Disk) }, []);
 functor_class!(
     Ig2SphereSphere,
     "Ig2_Sphere_Sphere_ScGeom",
@@ -177,14 +180,14 @@ functor_class!(
     Bo1SuperquadricsAabb,
     "Bo1_Superquadrics_Aabb",
     PyBoundFunctor,
-    PyBoundFunctor { f: RBound::Superquadrics },
+    PyBoundFunctor { f: RBound(ShapeKind::Superellipsoid) },
     []
 );
 functor_class!(
     Bo1PolySuperellipsoidAabb,
     "Bo1_PolySuperellipsoid_Aabb",
     PyBoundFunctor,
-    PyBoundFunctor { f: RBound::PolySuperellipsoid },
+    PyBoundFunctor { f: RBound(ShapeKind::PolySuperellipsoid) },
     []
 );
 functor_class!(
@@ -234,10 +237,10 @@ functor_class!(
     Bo1GjkParticleAabb,
     "Bo1_GJKParticle_Aabb",
     PyBoundFunctor,
-    PyBoundFunctor { f: RBound::GjkParticle },
+    PyBoundFunctor { f: RBound(ShapeKind::GjkParticle) },
     []
 );
-functor_class!(Bo1FacetAabb, "Bo1_Facet_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound::Facet }, []);
+functor_class!(Bo1FacetAabb, "Bo1_Facet_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Facet) }, []);
 functor_class!(
     Ig2GjkParticle,
     "Ig2_GJKParticle_GJKParticle_GJKParticleGeom",

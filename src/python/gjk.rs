@@ -3,6 +3,8 @@
 //! facets from Python: the shape views and the constructors behind `sudodem._gjkparticle_utils`
 //! and `utils.facet`.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::body::{finish_body, BodyInner, PyBody};
 use super::handle::sim_err;
 use super::omega::mat_density;

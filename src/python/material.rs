@@ -1,6 +1,8 @@
 //! Materials seen from Python: `Material` ← `FrictMat` ← `RolFrictMat`, with keyword
 //! constructors and attributes named as in SudoDEM.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::handle::{sim_err, SceneHandle};
 use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};

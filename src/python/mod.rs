@@ -12,6 +12,8 @@ pub mod superquadrics;
 pub mod values;
 pub mod vtk;
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::prelude::*;
 
 /// The compiled core of the `sudodem` Python package.

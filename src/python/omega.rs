@@ -1,6 +1,8 @@
 //! `O` (SudoDEM's `Omega`) and its containers: bodies, interactions, materials, forces; the
 //! run loop (in the calling thread with the GIL released, or in a background thread).
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::body::{finish_body, BodyInner, PyBody};
 use super::engines::{EngineInner, PyEngine, PyPyRunner};
 use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
@@ -147,10 +149,10 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: 
 /// `FrictMat` for that body's radius); the leapfrog of a spring–mass pair is stable for
 /// `ω dt < 2` with `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`. `None` without bodies or stiffness.
 fn stability_time_step<D: Dim>(s: &Scene<D>) -> Option<(f64, usize)> {
-    use crate::shape::ShapeSet;
+    use crate::shape::ShapeGeometry;
     let mut best: Option<(f64, usize)> = None;
     for b in s.bodies.iter().filter(|b| b.dynamic && b.state.mass > 0.0) {
-        let r = b.shape.radius().unwrap_or(0.0);
+        let r = b.shape.equivalent_radius().unwrap_or(0.0);
         let k = s
             .materials
             .iter()

@@ -2,6 +2,8 @@
 //! body constructors behind `NewSuperquadrics*` / `NewPolySuperellipsoid*`, the scene-free pair
 //! query behind `sudodem.contact` and the narrow-phase statistics.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use super::body::{body_do, finish_body, BodyInner, PyBody};
 use super::handle::{sim_err, AnyScene};
 use super::omega::{global, mat_density};

@@ -1,6 +1,8 @@
 //! Small value types seen from Python: `Vector3`, `Vector2`, `Quaternion` (minieigen-like),
 //! and the conversions that accept plain tuples, lists and numpy arrays.
 
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyModule, PyTuple};

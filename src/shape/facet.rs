@@ -2,9 +2,10 @@
 //! as a boundary. Its vertices are stored relative to the body's position (the triangle's
 //! centroid) in the body frame.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::SimError;
 use crate::math::{Quat, Real, Vec3, D3};
+use crate::shape::{ContactClass, Convex3, ShapeGeometry, ShapeKind, SupportMap};
 use serde::{Deserialize, Serialize};
 
 /// A triangle with vertices relative to its body's position.
@@ -86,3 +87,37 @@ impl Facet {
         Aabb { min, max }
     }
 }
+
+impl ShapeGeometry<D3> for Facet {
+    fn kind(&self) -> ShapeKind {
+        ShapeKind::Facet
+    }
+    /// A flat kernel (the triangle) with no margin: GJK/EPA against particles.
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::SweptKernel
+    }
+    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+        Facet::aabb(self, pos, ori)
+    }
+    /// Radius of the ball about the centroid (the body's position) enclosing the triangle.
+    fn bounding_radius(&self) -> Option<Real> {
+        Some(Facet::bounding_radius(self))
+    }
+    /// A facet has no volume: its bounding radius stands for its size (the relative Verlet
+    /// distance; the rolling law takes the particle's radius for facet contacts).
+    fn equivalent_radius(&self) -> Option<Real> {
+        Some(Facet::bounding_radius(self))
+    }
+    fn smallest_half_length(&self) -> Real {
+        0.0
+    }
+}
+
+impl SupportMap<D3> for Facet {
+    #[inline]
+    fn kernel_support(&self, v: &Vec3) -> Vec3 {
+        Facet::support(self, v)
+    }
+}
+
+impl Convex3 for Facet {}

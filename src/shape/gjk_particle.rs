@@ -48,11 +48,11 @@
 //! [`MassProperties`] hold the given polyhedron's mass centre and principal axes in that frame, as
 //! for the superquadrics.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::{check_nonneg, check_positive, SimError};
 use crate::math::{Quat, Real, Vec3, D3};
+use crate::shape::{solid_aabb, ContactClass, Convex3, ShapeGeometry, ShapeKind, Solid, SupportMap};
 use crate::shape::mass::MassProperties;
-use crate::shape::superellipsoid::aabb_from_support;
 use crate::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder};
 use serde::{Deserialize, Serialize};
 
@@ -133,6 +133,18 @@ impl GjkKernel {
                 f(Vec3::new(0.0, 0.0, 0.75 * c.height()));
                 rim(c.radius(), -0.25 * c.height(), &mut f);
             }
+        }
+    }
+    /// Radius of the largest ball inside the shape (its smallest half-length): a ball's radius, a
+    /// cuboid's smallest half-length, `min(r, h/2)` for a cylinder, a cone's inradius, a
+    /// polyhedron's largest inscribed ball (a small linear program).
+    pub fn inradius(&self) -> Real {
+        match self {
+            GjkKernel::Sphere(r) => *r,
+            GjkKernel::Polyhedron(p) => p.inscribed_ball().1,
+            GjkKernel::Cone(c) => c.inradius(),
+            GjkKernel::Cylinder(c) => c.radius().min(0.5 * c.height()),
+            GjkKernel::Cuboid(c) => c.half_lengths().min(),
         }
     }
     /// The part of the kernel that the narrow phase treats as margin (a ball's radius), 0 else.
@@ -341,18 +353,6 @@ impl GjkParticle {
     pub fn margin(&self) -> Real {
         self.margin
     }
-    /// Support point of the whole particle (kernel swept by the margin) along `v`, shape frame.
-    #[inline]
-    pub fn support(&self, v: &Vec3) -> Vec3 {
-        let r = self.margin + self.kernel.round_radius();
-        let n = v.norm();
-        let k = self.kernel.support(v);
-        if r > 0.0 && n > 0.0 {
-            k + v * (r / n)
-        } else {
-            k
-        }
-    }
     /// Support point of the given (sharp) shape along `v`, shape frame: the particle's
     /// [`GjkParticle::support`] reaches as far along a face normal and less far elsewhere.
     pub fn given_support(&self, v: &Vec3) -> Vec3 {
@@ -367,25 +367,59 @@ impl GjkParticle {
             p
         }
     }
-    /// Mass properties of the given shape (density 1, shape frame; module docs).
-    pub fn mass_properties(&self) -> &MassProperties {
-        &self.mass
+}
+
+impl ShapeGeometry<D3> for GjkParticle {
+    fn kind(&self) -> ShapeKind {
+        ShapeKind::GjkParticle
     }
-    /// Volume of the given shape (the volume the mass counts).
-    pub fn volume(&self) -> Real {
-        self.mass.volume
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::SweptKernel
+    }
+    /// Exact box of the particle (kernel ⊕ margin) from its support function.
+    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+        solid_aabb(self, pos, ori)
+    }
+    /// Radius of the ball about the mass centre enclosing the particle (kernel ⊕ margin).
+    fn bounding_radius(&self) -> Option<Real> {
+        Some(self.bound)
     }
     /// Radius of the sphere of the given shape's volume (the rolling law's radius).
-    pub fn equivalent_radius(&self) -> Real {
-        self.req
+    fn equivalent_radius(&self) -> Option<Real> {
+        Some(self.req)
     }
-    /// Radius of the ball about the mass centre that encloses the particle (kernel ⊕ margin).
-    pub fn bounding_radius_about_mass_centre(&self) -> Real {
-        self.bound
+    /// The given shape's inradius ([`GjkKernel::inradius`]).
+    fn smallest_half_length(&self) -> Real {
+        self.given.inradius()
     }
-    /// Exact axis-aligned box of the particle with its shape frame at `pos`, `ori`.
-    pub fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        aabb_from_support(|d| self.support(d), pos, ori)
+}
+
+/// The kernel (the given shape eroded by the margin) swept by the margin (Eq. 30); a ball kernel's
+/// radius counts as margin, so its kernel is its centre.
+impl SupportMap<D3> for GjkParticle {
+    #[inline]
+    fn kernel_support(&self, v: &Vec3) -> Vec3 {
+        self.kernel.support(v)
+    }
+    #[inline]
+    fn sweep_radius(&self) -> Real {
+        self.margin + self.kernel.round_radius()
+    }
+}
+
+/// Mass properties of the given shape (density 1, shape frame; module docs).
+impl Solid for GjkParticle {
+    fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+}
+
+impl Convex3 for GjkParticle {
+    fn solid_properties(&self) -> Option<&MassProperties> {
+        Some(&self.mass)
+    }
+    fn for_each_face_sample(&self, f: &mut dyn FnMut(Vec3)) {
+        self.kernel.for_each_sample(f)
     }
 }
 

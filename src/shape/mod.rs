@@ -1,6 +1,13 @@
-//! Particle shapes. One file per shape; this module holds the per-dimension shape enums
-//! ([`Shape3`], [`Shape2`]), the [`ShapeKind`] tag used by the functor dispatch, and the
-//! [`ShapeSet`] trait the generic engine uses.
+//! Particle shapes. One file per shape, each implementing the traits of [`traits`]
+//! ([`ShapeGeometry`], [`SupportMap`], [`Solid`]); this module holds the one list of shape kinds
+//! ([`ShapeKind`]), the per-dimension shape enums ([`Shape3`], [`Shape2`]) that dispatch through
+//! the traits in one place (the `shapes!` macro), and the [`ShapeSet`] trait the generic engine
+//! uses.
+//!
+//! Adding a convex 3D shape: a file implementing [`ShapeGeometry`], [`SupportMap`] and
+//! [`Convex3`], a line in `shape_kinds!` (its kind and SudoDEM-style names), one in `shapes!` and
+//! one in `convex3!` (its variant); the narrow phase (by its [`ContactClass`]), the bounding box,
+//! the mass of its bodies, energy and the VTK/POV-Ray output follow.
 
 mod cone;
 mod cuboid;
@@ -12,6 +19,7 @@ mod poly_superellipsoid;
 pub mod polyhedron;
 mod sphere;
 mod superellipsoid;
+pub mod traits;
 mod wall;
 
 pub use cone::Cone;
@@ -24,68 +32,88 @@ pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
 pub use polyhedron::ConvexPolyhedron;
 pub use sphere::Sphere;
 pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
+pub use traits::{solid_aabb, Convex3, ContactClass, ShapeGeometry, Solid, SupportMap};
 pub use wall::Wall;
 
-use crate::collider::Aabb;
-use crate::math::{Dim, Real, D2, D3};
+use crate::bounding_volume::Aabb;
+use crate::math::{Dim, Quat, Real, Vec3, D2, D3};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use std::fmt::Debug;
 
-/// The kind of a shape, as the functors name it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum ShapeKind {
+/// The one list of shape kinds: variant, SudoDEM's shape class name, the bounding functor's
+/// name, and whether the kind is a fixed boundary (walls, facets: body 1 of their pairs, as
+/// SudoDEM's `Ig2_Wall_*`/`Ig2_Facet_*` functors expect).
+macro_rules! shape_kinds {
+    ($($(#[$doc:meta])* $kind:ident => $name:literal, $bo1:literal, boundary: $boundary:literal;)*) => {
+        /// The kind of a shape, as the functors name it.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+        pub enum ShapeKind {
+            $($(#[$doc])* $kind,)*
+        }
+
+        impl ShapeKind {
+            /// Every kind, in [`ShapeKind::index`] order.
+            pub const ALL: [ShapeKind; ShapeKind::COUNT] = [$(ShapeKind::$kind),*];
+            /// Number of kinds (for per-kind-pair tables).
+            pub const COUNT: usize = [$($name),*].len();
+            /// SudoDEM's class name of the shape.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(ShapeKind::$kind => $name,)*
+                }
+            }
+            /// Name of the bounding functor (`Bo1_*_Aabb`) of the kind.
+            pub fn bound_functor_name(self) -> &'static str {
+                match self {
+                    $(ShapeKind::$kind => $bo1,)*
+                }
+            }
+            /// Fixed boundaries (walls, facets) come first in their pairs.
+            pub fn is_boundary(self) -> bool {
+                match self {
+                    $(ShapeKind::$kind => $boundary,)*
+                }
+            }
+        }
+    };
+}
+
+shape_kinds! {
     /// A sphere (3D).
-    Sphere,
+    Sphere => "Sphere", "Bo1_Sphere_Aabb", boundary: false;
     /// A disk (2D).
-    Disk,
+    Disk => "Disk", "Bo1_Disk_Aabb", boundary: false;
     /// An infinite axis-aligned plane (3D) or line (2D).
-    Wall,
+    Wall => "Wall", "Bo1_Wall_Aabb", boundary: true;
     /// A superellipsoid (3D; SudoDEM's `Superquadrics`).
-    Superellipsoid,
+    Superellipsoid => "Superquadrics", "Bo1_Superquadrics_Aabb", boundary: false;
     /// A poly-superellipsoid (3D).
-    PolySuperellipsoid,
+    PolySuperellipsoid => "PolySuperellipsoid", "Bo1_PolySuperellipsoid_Aabb", boundary: false;
     /// A GJK particle: polyhedron, cone, cylinder, cuboid or ball kernel with a margin (3D).
-    GjkParticle,
+    GjkParticle => "GJKParticle", "Bo1_GJKParticle_Aabb", boundary: false;
     /// A triangular facet (3D boundary).
-    Facet,
+    Facet => "Facet", "Bo1_Facet_Aabb", boundary: true;
 }
 
 impl ShapeKind {
-    /// SudoDEM's class name of the shape.
-    pub fn name(self) -> &'static str {
-        match self {
-            ShapeKind::Sphere => "Sphere",
-            ShapeKind::Disk => "Disk",
-            ShapeKind::Wall => "Wall",
-            ShapeKind::Superellipsoid => "Superquadrics",
-            ShapeKind::PolySuperellipsoid => "PolySuperellipsoid",
-            ShapeKind::GjkParticle => "GJKParticle",
-            ShapeKind::Facet => "Facet",
-        }
-    }
-    /// Number of kinds (for per-kind-pair tables).
-    pub const COUNT: usize = 7;
     /// Dense index in `0..COUNT`.
     pub fn index(self) -> usize {
         self as usize
     }
+    /// Rank deciding which body of a pair is body 1 (lower rank first): boundaries first.
+    pub fn first_rank(self) -> u8 {
+        if self.is_boundary() {
+            0
+        } else {
+            1
+        }
+    }
 }
 
 /// What the generic engine needs from the shape enum of a dimension.
-pub trait ShapeSet<D: Dim>: Clone + Debug + Send + Sync + Serialize + DeserializeOwned + 'static {
-    /// The shape's kind.
-    fn kind(&self) -> ShapeKind;
-    /// Tight axis-aligned box of the shape placed at `pos` with orientation `ori` (may be
-    /// unbounded along some axes, as for walls).
-    fn aabb(&self, pos: &D::V, ori: &D::R) -> Aabb<D>;
-    /// A characteristic radius (used for the relative Verlet distance and as the equivalent
-    /// radius of the rolling resistance law, Eq. 5); `None` for unbounded shapes.
-    fn radius(&self) -> Option<Real>;
-    /// Radius of a sphere about the body's position enclosing the shape (`None`: unbounded);
-    /// used to reject far pairs before the narrow phase.
-    fn bounding_radius(&self) -> Option<Real> {
-        self.radius()
-    }
+pub trait ShapeSet<D: Dim>:
+    ShapeGeometry<D> + Clone + Debug + Send + Sync + Serialize + DeserializeOwned + 'static
+{
     /// The wall, for wall shapes.
     fn as_wall(&self) -> Option<&Wall>;
     /// Shape colour (RGB in 0..1).
@@ -94,179 +122,150 @@ pub trait ShapeSet<D: Dim>: Clone + Debug + Send + Sync + Serialize + Deserializ
     fn set_color(&mut self, c: [Real; 3]);
 }
 
-/// Shapes of the 3D engine.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Shape3 {
-    /// Sphere.
-    Sphere(Sphere),
-    /// Infinite axis-aligned plane.
-    Wall(Wall),
-    /// Superellipsoid (Eq. 6); boxed so that bodies of small shapes (spheres) stay small.
-    Superellipsoid(Box<Superellipsoid>),
-    /// Poly-superellipsoid (Eqs. 7–8); boxed like the superellipsoid.
-    PolySuperellipsoid(Box<PolySuperellipsoid>),
-    /// GJK particle (Section 5): a convex kernel swept by a margin sphere.
-    GjkParticle(Box<GjkParticle>),
-    /// Triangular facet (a fixed boundary).
-    Facet(Box<Facet>),
+/// Defines a shape enum whose variants each hold one shape type implementing
+/// [`ShapeGeometry`], with `From` impls and the dispatch of [`ShapeGeometry`] and [`ShapeSet`]:
+/// the one place where the list of a dimension's shapes is written.
+macro_rules! shapes {
+    ($(#[$edoc:meta])* $enum:ident<$dim:ty> {
+        $($(#[$doc:meta])* $var:ident($ty:ty) $(boxed $boxed:tt)?,)*
+    }) => {
+        $(#[$edoc])*
+        #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+        pub enum $enum {
+            $($(#[$doc])* $var(shapes!(@ty $ty $(, $boxed)?)),)*
+        }
+
+        $(impl From<$ty> for $enum {
+            fn from(s: $ty) -> Self {
+                $enum::$var(shapes!(@wrap s $(, $boxed)?))
+            }
+        })*
+
+        impl ShapeGeometry<$dim> for $enum {
+            #[inline]
+            fn kind(&self) -> ShapeKind {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::kind(shapes!(@r s $(, $boxed)?)),)* }
+            }
+            #[inline]
+            fn contact_class(&self) -> ContactClass {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::contact_class(shapes!(@r s $(, $boxed)?)),)* }
+            }
+            fn aabb(&self, pos: &<$dim as Dim>::V, ori: &<$dim as Dim>::R) -> Aabb<$dim> {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::aabb(shapes!(@r s $(, $boxed)?), pos, ori),)* }
+            }
+            #[inline]
+            fn bounding_radius(&self) -> Option<Real> {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::bounding_radius(shapes!(@r s $(, $boxed)?)),)* }
+            }
+            #[inline]
+            fn equivalent_radius(&self) -> Option<Real> {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::equivalent_radius(shapes!(@r s $(, $boxed)?)),)* }
+            }
+            #[inline]
+            fn smallest_half_length(&self) -> Real {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::smallest_half_length(shapes!(@r s $(, $boxed)?)),)* }
+            }
+        }
+
+        impl ShapeSet<$dim> for $enum {
+            fn as_wall(&self) -> Option<&Wall> {
+                match self {
+                    $enum::Wall(w) => Some(w),
+                    _ => None,
+                }
+            }
+            fn color(&self) -> [Real; 3] {
+                match self { $($enum::$var(s) => s.color,)* }
+            }
+            fn set_color(&mut self, c: [Real; 3]) {
+                match self { $($enum::$var(s) => s.color = c,)* }
+            }
+        }
+    };
+    (@ty $ty:ty) => { $ty };
+    (@ty $ty:ty, $b:tt) => { Box<$ty> };
+    (@wrap $s:ident) => { $s };
+    (@wrap $s:ident, $b:tt) => { Box::new($s) };
+    (@r $s:ident) => { $s };
+    (@r $s:ident, $b:tt) => { &**$s };
 }
 
-impl From<GjkParticle> for Shape3 {
-    fn from(s: GjkParticle) -> Self {
-        Shape3::GjkParticle(Box::new(s))
+shapes! {
+    /// Shapes of the 3D engine.
+    Shape3<D3> {
+        /// Sphere.
+        Sphere(Sphere),
+        /// Infinite axis-aligned plane.
+        Wall(Wall),
+        /// Superellipsoid (Eq. 6); boxed so that bodies of small shapes (spheres) stay small.
+        Superellipsoid(Superellipsoid) boxed 1,
+        /// Poly-superellipsoid (Eqs. 7–8); boxed like the superellipsoid.
+        PolySuperellipsoid(PolySuperellipsoid) boxed 1,
+        /// GJK particle (Section 5): a convex kernel swept by a margin sphere.
+        GjkParticle(GjkParticle) boxed 1,
+        /// Triangular facet (a fixed boundary).
+        Facet(Facet) boxed 1,
     }
 }
 
-impl From<Facet> for Shape3 {
-    fn from(s: Facet) -> Self {
-        Shape3::Facet(Box::new(s))
+shapes! {
+    /// Shapes of the 2D engine.
+    Shape2<D2> {
+        /// Disk (a sphere of the plane).
+        Disk(Sphere),
+        /// Infinite axis-aligned line.
+        Wall(Wall),
     }
 }
 
-impl From<Superellipsoid> for Shape3 {
-    fn from(s: Superellipsoid) -> Self {
-        Shape3::Superellipsoid(Box::new(s))
-    }
-}
-
-impl From<PolySuperellipsoid> for Shape3 {
-    fn from(s: PolySuperellipsoid) -> Self {
-        Shape3::PolySuperellipsoid(Box::new(s))
-    }
+/// Dispatch over the 3D convex shapes (walls have no support map and no volume).
+macro_rules! convex3 {
+    ($self:expr, $s:ident => $e:expr, wall => $w:expr) => {
+        match $self {
+            Shape3::Sphere($s) => $e,
+            Shape3::Superellipsoid($s) => $e,
+            Shape3::PolySuperellipsoid($s) => $e,
+            Shape3::GjkParticle($s) => $e,
+            Shape3::Facet($s) => $e,
+            Shape3::Wall(_) => $w,
+        }
+    };
 }
 
 impl Shape3 {
-    /// Mass properties (density 1, shape frame) of the shapes that have them beyond a sphere's.
+    /// Mass properties (density 1, shape frame) of the shapes that have them beyond a sphere's
+    /// (a sphere's body is given `4/3 π r³ ρ` and `2/5 m r²` directly; walls and facets have none).
     pub fn mass_properties(&self) -> Option<&MassProperties> {
-        match self {
-            Shape3::Superellipsoid(s) => Some(s.mass_properties()),
-            Shape3::PolySuperellipsoid(s) => Some(s.mass_properties()),
-            Shape3::GjkParticle(s) => Some(s.mass_properties()),
-            _ => None,
-        }
+        convex3!(self, s => s.solid_properties(), wall => None)
     }
-}
-
-/// Shapes of the 2D engine.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Shape2 {
-    /// Disk (a sphere of the plane).
-    Disk(Sphere),
-    /// Infinite axis-aligned line.
-    Wall(Wall),
-}
-
-impl ShapeSet<D3> for Shape3 {
-    fn as_wall(&self) -> Option<&Wall> {
-        match self {
-            Shape3::Wall(w) => Some(w),
-            _ => None,
-        }
+    /// World support point of the kernel along `n` of the shape whose frame is at `origin` with
+    /// rotation matrix `rot` (shape → world): `origin + rot S_kernel(rotᵀ n)` (Eq. 14). Walls,
+    /// which have no support map, give `origin`.
+    #[inline]
+    pub fn world_kernel_support(&self, origin: &Vec3, rot: &nalgebra::Matrix3<Real>, n: &Vec3) -> Vec3 {
+        convex3!(self, s => s.world_kernel_support(origin, rot, n), wall => *origin)
     }
-    fn kind(&self) -> ShapeKind {
-        match self {
-            Shape3::Sphere(_) => ShapeKind::Sphere,
-            Shape3::Wall(_) => ShapeKind::Wall,
-            Shape3::Superellipsoid(_) => ShapeKind::Superellipsoid,
-            Shape3::PolySuperellipsoid(_) => ShapeKind::PolySuperellipsoid,
-            Shape3::GjkParticle(_) => ShapeKind::GjkParticle,
-            Shape3::Facet(_) => ShapeKind::Facet,
-        }
+    /// Face samples of the kernel ([`Convex3::for_each_face_sample`]); none for walls.
+    #[inline]
+    pub fn for_each_face_sample(&self, f: &mut dyn FnMut(Vec3)) {
+        convex3!(self, s => s.for_each_face_sample(f), wall => ())
     }
-    fn aabb(&self, pos: &<D3 as Dim>::V, ori: &<D3 as Dim>::R) -> Aabb<D3> {
-        match self {
-            Shape3::Sphere(s) => s.aabb::<D3>(pos),
-            Shape3::Wall(w) => w.aabb::<D3>(pos),
-            Shape3::Superellipsoid(s) => {
-                let (p, q) = s.mass_properties().shape_pose(pos, ori);
-                s.aabb(&p, &q)
-            }
-            Shape3::PolySuperellipsoid(s) => {
-                let (p, q) = s.mass_properties().shape_pose(pos, ori);
-                s.aabb(&p, &q)
-            }
-            Shape3::GjkParticle(s) => {
-                let (p, q) = s.mass_properties().shape_pose(pos, ori);
-                s.aabb(&p, &q)
-            }
-            Shape3::Facet(f) => f.aabb(pos, ori),
-        }
+    /// Radius swept over the kernel ([`SupportMap::sweep_radius`]); 0 for walls.
+    #[inline]
+    pub fn sweep_radius(&self) -> Real {
+        convex3!(self, s => s.sweep_radius(), wall => 0.0)
     }
-    fn color(&self) -> [Real; 3] {
-        match self {
-            Shape3::Wall(w) => w.color,
-            Shape3::Sphere(s) => s.color,
-            Shape3::Superellipsoid(s) => s.color,
-            Shape3::PolySuperellipsoid(s) => s.color,
-            Shape3::GjkParticle(s) => s.color,
-            Shape3::Facet(s) => s.color,
-        }
+    /// Support point of the whole shape along `n` in its own frame ([`SupportMap::support`]);
+    /// `None` for walls.
+    pub fn local_support(&self, n: &Vec3) -> Option<Vec3> {
+        convex3!(self, s => Some(s.support(n)), wall => None)
     }
-    fn set_color(&mut self, c: [Real; 3]) {
-        match self {
-            Shape3::Wall(w) => w.color = c,
-            Shape3::Sphere(s) => s.color = c,
-            Shape3::Superellipsoid(s) => s.color = c,
-            Shape3::PolySuperellipsoid(s) => s.color = c,
-            Shape3::GjkParticle(s) => s.color = c,
-            Shape3::Facet(s) => s.color = c,
-        }
-    }
-    fn radius(&self) -> Option<Real> {
-        match self {
-            Shape3::Wall(_) => None,
-            Shape3::Sphere(s) => Some(s.radius),
-            Shape3::Superellipsoid(s) => Some(s.equivalent_radius()),
-            Shape3::PolySuperellipsoid(s) => Some(s.equivalent_radius()),
-            Shape3::GjkParticle(s) => Some(s.equivalent_radius()),
-            Shape3::Facet(f) => Some(f.bounding_radius()),
-        }
-    }
-    fn bounding_radius(&self) -> Option<Real> {
-        match self {
-            Shape3::Superellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
-            Shape3::PolySuperellipsoid(s) => Some(s.bounding_radius_about_mass_centre()),
-            Shape3::GjkParticle(s) => Some(s.bounding_radius_about_mass_centre()),
-            _ => self.radius(),
-        }
-    }
-}
-
-impl ShapeSet<D2> for Shape2 {
-    fn as_wall(&self) -> Option<&Wall> {
-        match self {
-            Shape2::Wall(w) => Some(w),
-            _ => None,
-        }
-    }
-    fn kind(&self) -> ShapeKind {
-        match self {
-            Shape2::Disk(_) => ShapeKind::Disk,
-            Shape2::Wall(_) => ShapeKind::Wall,
-        }
-    }
-    fn aabb(&self, pos: &<D2 as Dim>::V, _ori: &<D2 as Dim>::R) -> Aabb<D2> {
-        match self {
-            Shape2::Disk(s) => s.aabb::<D2>(pos),
-            Shape2::Wall(w) => w.aabb::<D2>(pos),
-        }
-    }
-    fn color(&self) -> [Real; 3] {
-        match self {
-            Shape2::Wall(w) => w.color,
-            Shape2::Disk(s) => s.color,
-        }
-    }
-    fn set_color(&mut self, c: [Real; 3]) {
-        match self {
-            Shape2::Wall(w) => w.color = c,
-            Shape2::Disk(s) => s.color = c,
-        }
-    }
-    fn radius(&self) -> Option<Real> {
-        match self {
-            Shape2::Wall(_) => None,
-            Shape2::Disk(s) => Some(s.radius),
+    /// World placement `(origin, rotation)` of the shape frame of a body at `pos`, `ori`
+    /// ([`Solid::shape_pose`]; the body frame for shapes without mass properties).
+    pub fn shape_pose(&self, pos: &Vec3, ori: &Quat) -> (Vec3, Quat) {
+        match self.mass_properties() {
+            Some(mp) => mp.shape_pose(pos, ori),
+            None => (*pos, *ori),
         }
     }
 }

@@ -9,11 +9,12 @@
 //! tensor about the mass centre is in general not diagonal in the shape frame: for
 //! `rx+ ≠ rx-` and `ry+ ≠ ry-` the product `∫ (x-cx)(y-cy) dV` does not vanish.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::{check_positive, SimError};
 use crate::math::{Quat, Real, Vec3, D3};
+use crate::shape::{solid_aabb, ContactClass, Convex3, ShapeGeometry, ShapeKind, Solid, SupportMap};
 use crate::shape::mass::MassProperties;
-use crate::shape::superellipsoid::{aabb_from_support, check_eps, Octants, PrincipalCurvatures};
+use crate::shape::superellipsoid::{check_eps, Octants, PrincipalCurvatures};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -96,7 +97,7 @@ impl PolySuperellipsoid {
             color: [0.8, 0.8, 0.8],
         };
         sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
-        sh.bound = sh.bounding_radius(&sh.mass.centre);
+        sh.bound = sh.bounding_radius_about(&sh.mass.centre);
         Ok(sh)
     }
 
@@ -187,38 +188,54 @@ impl PolySuperellipsoid {
         self.oct.curvatures(&self.plus, &self.minus, x)
     }
 
-    /// Exact axis-aligned box of the shape with its geometric frame at `pos`, orientation `ori`
-    /// (`world = pos + ori * x`), from the support function (Eq. 37) along `±` world axes.
-    pub fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        aabb_from_support(|d| self.support(d), pos, ori)
-    }
-
-    /// Volume, mass centre (not the geometric centre), full inertia tensor about the mass centre in
-    /// the shape frame and the principal frame, density 1; closed form from the unit-octant Beta
-    /// integrals scaled per octant (see [`crate::shape::mass`]).
-    pub fn mass_properties(&self) -> &MassProperties {
-        &self.mass
-    }
-    /// Volume `(rx+ + rx-)(ry+ + ry-)(rz+ + rz-) · I(0,0,0)` (octant scaling of Eq. 6's volume).
-    pub fn volume(&self) -> Real {
-        self.mass.volume
-    }
-    /// Mass centre in the shape frame.
-    pub fn mass_centre(&self) -> Vec3 {
-        self.mass.centre
-    }
-    /// Radius of the sphere of equal volume.
-    pub fn equivalent_radius(&self) -> Real {
-        self.req
-    }
-    /// Radius of the sphere about the mass centre enclosing the shape.
-    pub fn bounding_radius_about_mass_centre(&self) -> Real {
-        self.bound
-    }
     /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
     /// bounding box `[-rx-, rx+] × [-ry-, ry+] × [-rz-, rz+]`.
-    pub fn bounding_radius(&self, centre: &Vec3) -> Real {
+    pub fn bounding_radius_about(&self, centre: &Vec3) -> Real {
         let d = |i: usize| (self.plus[i] - centre[i]).abs().max((self.minus[i] + centre[i]).abs());
         (d(0).powi(2) + d(1).powi(2) + d(2).powi(2)).sqrt()
+    }
+}
+
+impl ShapeGeometry<D3> for PolySuperellipsoid {
+    fn kind(&self) -> ShapeKind {
+        ShapeKind::PolySuperellipsoid
+    }
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::Smooth
+    }
+    /// Exact box from the support function (Eqs. 24, 37) along `±` world axes.
+    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+        solid_aabb(self, pos, ori)
+    }
+    fn bounding_radius(&self) -> Option<Real> {
+        Some(self.bound)
+    }
+    fn equivalent_radius(&self) -> Option<Real> {
+        Some(self.req)
+    }
+    fn smallest_half_length(&self) -> Real {
+        self.plus.min().min(self.minus.min())
+    }
+}
+
+impl SupportMap<D3> for PolySuperellipsoid {
+    #[inline]
+    fn kernel_support(&self, n: &Vec3) -> Vec3 {
+        PolySuperellipsoid::support(self, n)
+    }
+}
+
+/// Volume `(rx+ + rx-)(ry+ + ry-)(rz+ + rz-) · I(0,0,0)`, the mass centre (not the geometric
+/// centre) and the full inertia tensor about it, density 1; closed form from the unit-octant Beta
+/// integrals scaled per octant (see [`crate::shape::mass`]).
+impl Solid for PolySuperellipsoid {
+    fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+}
+
+impl Convex3 for PolySuperellipsoid {
+    fn solid_properties(&self) -> Option<&MassProperties> {
+        Some(&self.mass)
     }
 }

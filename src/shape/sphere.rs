@@ -1,8 +1,9 @@
 //! Sphere (3D) and disk (2D): a ball of radius `radius` centred on the body's position.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::{check_positive, SimError};
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Dim, Linear, Real, Vec3, D3};
+use crate::shape::{ContactClass, Convex3, ShapeGeometry, ShapeKind, SupportMap};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -44,5 +45,47 @@ impl Sphere {
     /// Moment of inertia of a solid disk of mass `m` about its axis: 1/2 m r².
     pub fn disk_inertia(&self, m: Real) -> Real {
         0.5 * m * self.radius * self.radius
+    }
+}
+
+impl<D: Dim> ShapeGeometry<D> for Sphere {
+    fn kind(&self) -> ShapeKind {
+        if D::N == 3 {
+            ShapeKind::Sphere
+        } else {
+            ShapeKind::Disk
+        }
+    }
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::Ball
+    }
+    fn aabb(&self, pos: &D::V, _ori: &D::R) -> Aabb<D> {
+        Sphere::aabb::<D>(self, pos)
+    }
+    fn bounding_radius(&self) -> Option<Real> {
+        Some(self.radius)
+    }
+    fn equivalent_radius(&self) -> Option<Real> {
+        Some(self.radius)
+    }
+}
+
+/// A ball is its centre swept by its radius.
+impl SupportMap<D3> for Sphere {
+    #[inline]
+    fn kernel_support(&self, _n: &Vec3) -> Vec3 {
+        Vec3::zeros()
+    }
+    #[inline]
+    fn sweep_radius(&self) -> Real {
+        self.radius
+    }
+}
+
+impl Convex3 for Sphere {
+    /// The kernel is the centre: no rotation to apply.
+    #[inline]
+    fn world_kernel_support(&self, origin: &Vec3, _rot: &nalgebra::Matrix3<Real>, _n: &Vec3) -> Vec3 {
+        *origin
     }
 }

@@ -24,9 +24,10 @@
 //! half-lengths). The body state sits at the mass centre with principal axes; the relation is kept
 //! in [`MassProperties`] (`centre`, `rotation`, [`MassProperties::shape_pose`]).
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::{check_positive, SimError};
 use crate::math::{Quat, Real, Vec3, D3};
+use crate::shape::{solid_aabb, ContactClass, Convex3, ShapeGeometry, ShapeKind, Solid, SupportMap};
 use crate::shape::mass::MassProperties;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -525,23 +526,6 @@ fn tangent_basis(n: &Vec3) -> (Vec3, Vec3) {
     (t1, n.cross(&t1))
 }
 
-/// Exact axis-aligned box of a convex shape given by its support function, placed at `pos` with
-/// orientation `ori` (`world = pos + ori * x_local`): along world axis `e_i` the extent is
-/// `[-h(-d_i), h(d_i)]` with `d_i = ori⁻¹ e_i` and `h(d) = d · support(d)`.
-pub(crate) fn aabb_from_support(support: impl Fn(&Vec3) -> Vec3, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-    let rot = ori.to_rotation_matrix();
-    let m = rot.matrix();
-    let mut min = *pos;
-    let mut max = *pos;
-    for i in 0..3 {
-        // ori⁻¹ e_i is row i of the rotation matrix.
-        let d = Vec3::new(m[(i, 0)], m[(i, 1)], m[(i, 2)]);
-        max[i] += d.dot(&support(&d));
-        min[i] += d.dot(&support(&-d));
-    }
-    Aabb { min, max }
-}
-
 /// Plain parameters of a [`Superellipsoid`] (its serialised form; deserialising validates them).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SuperellipsoidSpec {
@@ -604,7 +588,7 @@ impl Superellipsoid {
         let mut sh =
             Superellipsoid { r, oct: Octants::new(eps1, eps2), mass, req: 0.0, bound: 0.0, color: [0.8, 0.8, 0.8] };
         sh.req = (3.0 * sh.mass.volume / (4.0 * PI)).cbrt();
-        sh.bound = sh.bounding_radius(&sh.mass.centre);
+        sh.bound = sh.bounding_radius_about(&sh.mass.centre);
         Ok(sh)
     }
 
@@ -671,40 +655,56 @@ impl Superellipsoid {
         self.oct.curvatures(&self.r, &self.r, x)
     }
 
-    /// Exact axis-aligned box of the shape placed with its geometric frame at `pos`, orientation
-    /// `ori` (`world = pos + ori * x`), from the support function (Eq. 37) along `±` world axes.
-    pub fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        aabb_from_support(|d| self.support(d), pos, ori)
-    }
-
-    /// Volume, mass centre (the geometric centre), inertia tensor (diagonal in the shape frame) and
-    /// principal frame, for density 1 (closed form via Beta functions, see [`MassProperties`]).
-    pub fn mass_properties(&self) -> &MassProperties {
-        &self.mass
-    }
-    /// Volume: `8 rx ry rz · I(0,0,0)` with the unit-octant integral of [`crate::shape::mass`]
-    /// (`rx ry rz eps1 eps2 B(eps1/2, eps1/2) B(eps2/2, eps2+1)` in the usual form).
-    pub fn volume(&self) -> Real {
-        self.mass.volume
-    }
-    /// Mass centre in the shape frame (the origin: a superellipsoid is centrally symmetric).
-    pub fn mass_centre(&self) -> Vec3 {
-        self.mass.centre
-    }
-    /// Radius of the sphere of equal volume.
-    pub fn equivalent_radius(&self) -> Real {
-        self.req
-    }
-    /// Radius of the sphere about the mass centre enclosing the shape.
-    pub fn bounding_radius_about_mass_centre(&self) -> Real {
-        self.bound
-    }
     /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
     /// box `[-rx, rx] × [-ry, ry] × [-rz, rz]` (a tight bound for blocky shapes).
-    pub fn bounding_radius(&self, centre: &Vec3) -> Real {
+    pub fn bounding_radius_about(&self, centre: &Vec3) -> Real {
         ((self.r.x + centre.x.abs()).powi(2)
             + (self.r.y + centre.y.abs()).powi(2)
             + (self.r.z + centre.z.abs()).powi(2))
         .sqrt()
+    }
+}
+
+impl ShapeGeometry<D3> for Superellipsoid {
+    fn kind(&self) -> ShapeKind {
+        ShapeKind::Superellipsoid
+    }
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::Smooth
+    }
+    /// Exact box from the support function (Eq. 37) along `±` world axes.
+    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+        solid_aabb(self, pos, ori)
+    }
+    fn bounding_radius(&self) -> Option<Real> {
+        Some(self.bound)
+    }
+    fn equivalent_radius(&self) -> Option<Real> {
+        Some(self.req)
+    }
+    fn smallest_half_length(&self) -> Real {
+        self.r.min()
+    }
+}
+
+impl SupportMap<D3> for Superellipsoid {
+    #[inline]
+    fn kernel_support(&self, n: &Vec3) -> Vec3 {
+        Superellipsoid::support(self, n)
+    }
+}
+
+/// Volume `8 rx ry rz · I(0,0,0)` with the unit-octant integral of [`crate::shape::mass`]
+/// (`rx ry rz eps1 eps2 B(eps1/2, eps1/2) B(eps2/2, eps2+1)` in the usual form); the mass centre
+/// is the origin (a superellipsoid is centrally symmetric).
+impl Solid for Superellipsoid {
+    fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+}
+
+impl Convex3 for Superellipsoid {
+    fn solid_properties(&self) -> Option<&MassProperties> {
+        Some(&self.mass)
     }
 }

@@ -1,8 +1,9 @@
 //! The infinite axis-aligned wall: the plane (3D) or line (2D) `x[axis] = pos[axis]`.
 
-use crate::collider::Aabb;
+use crate::bounding_volume::Aabb;
 use crate::error::SimError;
 use crate::math::{Dim, Linear, Real};
+use crate::shape::{ContactClass, ShapeGeometry, ShapeKind};
 use serde::{Deserialize, Serialize};
 
 /// An infinite axis-aligned wall. `sense` chooses the side that interacts: +1 the positive
@@ -42,5 +43,23 @@ impl Wall {
             }
         }
         Aabb { min, max }
+    }
+}
+
+impl<D: Dim> ShapeGeometry<D> for Wall {
+    fn kind(&self) -> ShapeKind {
+        ShapeKind::Wall
+    }
+    fn contact_class(&self) -> ContactClass {
+        ContactClass::HalfSpace
+    }
+    fn aabb(&self, pos: &D::V, _ori: &D::R) -> Aabb<D> {
+        Wall::aabb::<D>(self, pos)
+    }
+    fn bounding_radius(&self) -> Option<Real> {
+        None
+    }
+    fn equivalent_radius(&self) -> Option<Real> {
+        None
     }
 }
