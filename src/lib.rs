@@ -41,7 +41,7 @@ pub mod prelude {
     pub use crate::math::{Dim, Linear, Quat, Real, Vec2, Vec3, D2, D3};
     pub use crate::scene::Scene;
     pub use crate::shape::{
-        ContactClass, PolySuperellipsoid, Shape2, Shape3, ShapeGeometry, ShapeKind, ShapeSet, Solid, Sphere, Superellipsoid,
-        SupportMap, Wall,
+        ContactClass, PolySuperellipsoid, Shape2, Shape3, ShapeGeometry, ShapeKind, ShapeSet, Solid, Sphere,
+        Superellipsoid, SupportMap, Wall,
     };
 }

@@ -60,7 +60,10 @@ fn build() -> Scene<D3> {
         }
     }
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
         vec![PhysFunctor::RolFrict],

@@ -13,13 +13,13 @@
 //! - mass, volume, inertia and mass centre are the given shape's; bounds are the particle's;
 //! - too large margins are errors naming `margin`.
 
-#[allow(unused_imports)]
-use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use sudodem::prelude::*;
 use sudodem::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder, GjkKernel, GjkParticle};
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use sudodem::utils;
 
 type V = Vector3<f64>;

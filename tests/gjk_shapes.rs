@@ -2,12 +2,12 @@
 //! over dense surface samples, mass properties against closed forms and against Monte Carlo
 //! integration of the solid as defined by its inside test (independent of the closed forms).
 
-#[allow(unused_imports)]
-use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use sudodem::shape::{Cone, Cuboid, Cylinder, GjkKernel, GjkParticle};
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 
 type V = Vector3<f64>;
 

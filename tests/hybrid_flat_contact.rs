@@ -14,12 +14,12 @@
 
 mod common_contact;
 
-#[allow(unused_imports)]
-use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use common_contact::{angle, Placed as RefPlaced, RefShape, Reference, SqShape, V3};
 use sudodem::contact::{query, Algorithm, Touch};
 use sudodem::math::{Quat, Vec3, D3};
 use sudodem::shape::{PolySuperellipsoid, Shape3};
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 
 /// Half-lengths (`[+, −]` per axis) and exponents of both bodies.
 const RX: [f64; 2] = [1.0, 0.8];

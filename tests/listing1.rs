@@ -21,7 +21,10 @@ fn sphere_rests_on_ground_with_static_overlap() {
     s.add_body(b).unwrap();
     s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap()).unwrap();
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::WallSphere],
         vec![PhysFunctor::RolFrict],

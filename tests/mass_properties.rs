@@ -23,14 +23,14 @@
 //! swapped eps, products with the wrong sign, the rotation inverted, the first moment scaled
 //! by 1 + 2e-6. The crate agrees with the reference to about 1e-14.
 
-#[allow(unused_imports)]
-use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::time::Instant;
 use sudodem::shape::{MassProperties, PolySuperellipsoid, Superellipsoid};
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 
 /// Tolerance of the comparison with the crate (relative).
 const TOL: f64 = 1e-6;

@@ -29,7 +29,10 @@ fn add_engines(
     gravity: [Real; 3],
 ) {
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(geom, vec![phys], vec![law])));
     s.add_engine(Engine::Newton(NewtonIntegrator::new(damping, gravity)));
 }

@@ -62,7 +62,10 @@ fn frict(young: Real, poisson: Real, friction_angle: Real, betan: Real, betas: R
 /// ForceResetter, collider, interaction loop (SphereSphere + WallSphere), Newton without damping.
 fn add_engines(s: &mut Scene<D3>, phys: PhysFunctor, law: LawFunctor, gravity: [Real; 3]) {
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
         vec![phys],

@@ -10,8 +10,6 @@
 //! scaling algebra); curvatures are checked against closed forms (sphere, ellipsoid) and against the
 //! first and second fundamental forms of the parametric surface by finite differences.
 
-#[allow(unused_imports)]
-use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 use nalgebra::Matrix3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -20,6 +18,8 @@ use sudodem::error::SimError;
 use sudodem::math::{Quat, Real, Vec3};
 use sudodem::shape::mass::{beta, gamma};
 use sudodem::shape::{MassProperties, PolySuperellipsoid, PolySuperellipsoidSpec, PrincipalCurvatures, Superellipsoid};
+#[allow(unused_imports)]
+use sudodem::shape::{ShapeGeometry, Solid, SupportMap};
 
 // ---------------------------------------------------------------------------------------------
 // A common view of the two shapes.
@@ -107,9 +107,11 @@ impl Sh {
         }
     }
     fn aabb(&self, pos: &Vec3, ori: &Quat) -> (Vec3, Vec3) {
+        // The box of the shape frame placed at `pos`, `ori` (the shapes' `aabb` takes the body's
+        // mass-centre state instead).
         let b = match self {
-            Sh::S(s) => s.aabb(pos, ori),
-            Sh::P(p) => p.aabb(pos, ori),
+            Sh::S(s) => sudodem::bounding_volume::aabb_from_support(|d| s.support(d), pos, ori),
+            Sh::P(p) => sudodem::bounding_volume::aabb_from_support(|d| p.support(d), pos, ori),
         };
         (b.min, b.max)
     }

@@ -19,7 +19,11 @@ fn knks(kn: Real, friction_angle: Real) -> Material {
 fn engines(s: &mut Scene<D3>, damping: Real, gravity: [Real; 3], algo: Algorithm) {
     s.add_engine(Engine::ForceResetter);
     s.add_engine(Engine::Collider(InsertionSortCollider::new(
-        vec![BoundFunctor(ShapeKind::PolySuperellipsoid), BoundFunctor(ShapeKind::Superellipsoid), BoundFunctor(ShapeKind::Wall)],
+        vec![
+            BoundFunctor(ShapeKind::PolySuperellipsoid),
+            BoundFunctor(ShapeKind::Superellipsoid),
+            BoundFunctor(ShapeKind::Wall),
+        ],
         0.005,
     )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(

@@ -58,7 +58,10 @@ pub fn build(rows: &[[Real; 10]]) -> Scene<D3> {
         s.add_body(b).unwrap();
     }
     s.add_engine(Engine::ForceResetter);
-    s.add_engine(Engine::Collider(InsertionSortCollider::new(vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)], -0.5)));
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
         vec![PhysFunctor::RolFrict],

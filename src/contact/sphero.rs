@@ -13,9 +13,9 @@
 use super::epa::{epa_penetration, EpaSettings};
 use super::gjk::{gjk_distance, GjkSettings, GjkStatus};
 use super::support::Placed;
-use crate::shape::Shape3;
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
+use crate::shape::Shape3;
 use crate::shape::ShapeGeometry;
 
 /// Centre of pressure of the kernel of `b` pushed along `-c` against the plane through `on`

@@ -1,12 +1,12 @@
 //! `Body`, `State` and shape objects. A body object either owns its data (made by
 //! `utils.sphere(...)` and not yet appended) or is a view on body `id` of a scene.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
 use crate::body::{Body, State};
 use crate::math::{Dim, Linear, D2, D3};
 use crate::shape::{Shape2, Shape3, ShapeSet};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyIndexError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::{Arc, Mutex};

@@ -3,11 +3,11 @@
 //! `highlight` on every shape. Display attributes are stored with the body (colour in the shape,
 //! the two flags on the body) and used by the VTK and POV-Ray writers; they never change physics.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::body::BodyInner;
 use super::handle::AnyScene;
 use crate::math::{D2, D3};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::PyIndexError;
 use pyo3::prelude::*;
 use rand::{Rng, SeedableRng};

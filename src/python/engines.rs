@@ -1,14 +1,14 @@
 //! Engines and functors seen from Python. Functors are plain values; engines either own their
 //! data (before `O.engines = [...]`) or are views on an engine of the scene.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::handle::SceneHandle;
 use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
 use crate::collider::BoundFunctor as RBound;
-use crate::shape::ShapeKind;
 use crate::engine::{Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
 use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
+use crate::shape::ShapeKind;
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

@@ -3,8 +3,6 @@
 //! facets from Python: the shape views and the constructors behind `sudodem._gjkparticle_utils`
 //! and `utils.facet`.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::body::{finish_body, BodyInner, PyBody};
 use super::handle::sim_err;
 use super::omega::mat_density;
@@ -13,6 +11,8 @@ use super::values::{extract_quat, Quaternion, Vector3};
 use crate::body::{Body, State};
 use crate::math::{Quat, Vec3, D3};
 use crate::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder, GjkKernel, GjkParticle, Shape3};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 

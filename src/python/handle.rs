@@ -1,12 +1,12 @@
 //! The shared scene behind `O`: a mutex-protected 2D or 3D scene plus the state of a
 //! background run, and the dimension-specific conversions of values to and from Python.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::values::{extract_arr, extract_quat, Quaternion, Vector2, Vector3};
 use crate::error::SimError;
 use crate::math::{Dim, Real, D2, D3};
 use crate::scene::Scene;
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

@@ -1,10 +1,10 @@
 //! Materials seen from Python: `Material` ← `FrictMat` ← `RolFrictMat`, with keyword
 //! constructors and attributes named as in SudoDEM.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::handle::{sim_err, SceneHandle};
 use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

@@ -1,8 +1,6 @@
 //! `O` (SudoDEM's `Omega`) and its containers: bodies, interactions, materials, forces; the
 //! run loop (in the calling thread with the GIL released, or in a background thread).
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::body::{finish_body, BodyInner, PyBody};
 use super::engines::{EngineInner, PyEngine, PyPyRunner};
 use super::handle::{sim_err, AnyScene, DimPy, SceneHandle};
@@ -11,6 +9,8 @@ use super::values::{extract_arr, finite, type_name};
 use crate::material::{FrictMat, Material};
 use crate::math::{Dim, Linear, D2, D3};
 use crate::scene::{Scene, Yield};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::{PyIndexError, PyKeyError, PyRuntimeError, PyTypeError, PyValueError};

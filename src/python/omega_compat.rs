@@ -1,9 +1,9 @@
 //! The parts of SudoDEM's `Omega` that scripts call beyond running and saving: `stopAtTime`,
 //! `resetTime()`, `labeledEngine(label)`, `lsTmp()`, `tmpToFile(fileName, mark)`.
 
+use super::omega::{tmp_store, write_atomically, Omega};
 #[allow(unused_imports)]
 use crate::shape::{ShapeGeometry, Solid};
-use super::omega::{tmp_store, write_atomically, Omega};
 use pyo3::exceptions::{PyKeyError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::Ordering;

@@ -2,8 +2,6 @@
 //! body constructors behind `NewSuperquadrics*` / `NewPolySuperellipsoid*`, the scene-free pair
 //! query behind `sudodem.contact` and the narrow-phase statistics.
 
-#[allow(unused_imports)]
-use crate::shape::{ShapeGeometry, Solid};
 use super::body::{body_do, finish_body, BodyInner, PyBody};
 use super::handle::{sim_err, AnyScene};
 use super::omega::{global, mat_density};
@@ -12,6 +10,8 @@ use crate::body::{Body, State};
 use crate::contact::{query, Algorithm};
 use crate::math::{Quat, Vec3, D2, D3};
 use crate::shape::{MassProperties, PolySuperellipsoid, Shape3, Superellipsoid};
+#[allow(unused_imports)]
+use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

@@ -32,7 +32,7 @@ pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
 pub use polyhedron::ConvexPolyhedron;
 pub use sphere::Sphere;
 pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
-pub use traits::{solid_aabb, Convex3, ContactClass, ShapeGeometry, Solid, SupportMap};
+pub use traits::{solid_aabb, ContactClass, Convex3, ShapeGeometry, Solid, SupportMap};
 pub use wall::Wall;
 
 use crate::bounding_volume::Aabb;

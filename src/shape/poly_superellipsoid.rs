@@ -12,9 +12,9 @@
 use crate::bounding_volume::Aabb;
 use crate::error::{check_positive, SimError};
 use crate::math::{Quat, Real, Vec3, D3};
-use crate::shape::{solid_aabb, ContactClass, Convex3, ShapeGeometry, ShapeKind, Solid, SupportMap};
 use crate::shape::mass::MassProperties;
 use crate::shape::superellipsoid::{check_eps, Octants, PrincipalCurvatures};
+use crate::shape::{solid_aabb, ContactClass, Convex3, ShapeGeometry, ShapeKind, Solid, SupportMap};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -29,11 +29,11 @@
 //! tensor of a 3D solid body represented by a triangle mesh", 2004). Density 1 (mass = volume), as
 //! in [`crate::shape::mass`].
 
+use crate::bounding_volume::aabb_from_support;
 use crate::bounding_volume::Aabb;
 use crate::error::{check_positive, SimError};
 use crate::math::{Quat, Real, Vec3, D3};
 use crate::shape::mass::{principal_axes, MassProperties};
-use crate::bounding_volume::aabb_from_support;
 use nalgebra::Matrix3;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
