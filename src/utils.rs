@@ -139,12 +139,12 @@ pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) 
                 let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
                 Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
             }
-            Shape3::GjkParticle(g) => {
+            Shape3::GjkParticle(_) | Shape3::Capsule(_) => {
                 // Inside the swept kernel: the kernel's distance to the point is at most the margin.
                 let pose = crate::contact::support::Pose::of(&b.shape, &b.state.pos, &b.state.ori);
                 let placed = crate::contact::support::Placed::with_pose(&b.shape, &b.state.pos, &pose)
                     .ok_or_else(|| SimError::Invalid("GJK particle without support map".into()))?;
-                let margin = g.margin() + g.kernel().round_radius();
+                let margin = b.shape.sweep_radius();
                 let set = crate::contact::gjk::GjkSettings { separation: margin, ..Default::default() };
                 Box::new(move |p: &Vec3| {
                     let o = crate::contact::gjk::gjk_distance(|n| placed.kernel_support(n), |_| *p, &Vec3::x(), &set);

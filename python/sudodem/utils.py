@@ -5,7 +5,7 @@ from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them 
 from ._common import defaultMaterial, randomColor, resolve_material
 from . import _args as _a
 
-__all__ = ["sphere", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
+__all__ = ["sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
            "aabbExtrema", "voxelPorosity", "facet", "setContactFriction", "calm"]
 
 
@@ -22,6 +22,23 @@ def sphere(center, radius, dynamic=None, fixed=False, wire=False, color=None, hi
     mat = resolve_material(_O(), material)
     b = _core._sphere(center, _a.real("radius", radius), mat, _a.optional_boolean("dynamic", dynamic),
                       _a.boolean("fixed", fixed), _a.mask(mask), _a.color(color))
+    b.shape.wire, b.shape.highlight = _a.boolean("wire", wire), _a.boolean("highlight", highlight)
+    return b
+
+
+def capsule(center, radius, halfLength, orientation=None, dynamic=None, fixed=False, wire=False, color=None,
+            highlight=False, material=-1, mask=1):
+    """A capsule body (not a SudoDEM shape: an extension): the segment of half-length
+    ``halfLength`` along the body's z axis, centred on ``center``, swept by a ball of ``radius``
+    (total length ``2*(halfLength + radius)``). ``orientation`` (a Quaternion) turns the axis.
+    Mass = density·(2πr²h + 4/3 πr³), inertia in closed form. It meets every other shape through
+    the GJK particle functors (``Ig2_GJKParticle_GJKParticle_GJKParticleGeom``,
+    ``Ig2_Wall_GJKParticle_GJKParticleGeom``, ``Ig2_Facet_GJKParticle_GJKParticleGeom``) and is
+    bounded by ``Bo1_Capsule_Aabb``."""
+    mat = resolve_material(_O(), material)
+    b = _core._capsule(center, _a.real("radius", radius), _a.real("halfLength", halfLength), mat, orientation,
+                       _a.optional_boolean("dynamic", dynamic), _a.boolean("fixed", fixed), _a.mask(mask),
+                       _a.color(color))
     b.shape.wire, b.shape.highlight = _a.boolean("wire", wire), _a.boolean("highlight", highlight)
     return b
 

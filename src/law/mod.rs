@@ -32,12 +32,13 @@ pub enum GeomFunctor {
     PolySuperellipsoid(Algorithm),
     /// `Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom`.
     WallPolySuperellipsoid,
-    /// `Ig2_GJKParticle_GJKParticle_GJKParticleGeom`: a GJK particle with a GJK particle, a
-    /// sphere, a superellipsoid or a poly-superellipsoid (GJK on the kernels, Eq. 30).
+    /// `Ig2_GJKParticle_GJKParticle_GJKParticleGeom`: a GJK particle or a capsule with a GJK
+    /// particle, a capsule, a sphere, a superellipsoid or a poly-superellipsoid (GJK on the
+    /// kernels, Eq. 30).
     GjkParticle,
-    /// `Ig2_Wall_GJKParticle_GJKParticleGeom`.
+    /// `Ig2_Wall_GJKParticle_GJKParticleGeom` (GJK particles and capsules).
     WallGjkParticle,
-    /// `Ig2_Facet_GJKParticle_GJKParticleGeom`.
+    /// `Ig2_Facet_GJKParticle_GJKParticleGeom` (GJK particles and capsules).
     FacetGjkParticle,
     /// `Ig2_Facet_Sphere_ScGeom` (also `...ScGeom6D`).
     FacetSphere,
@@ -50,6 +51,12 @@ pub enum GeomFunctor {
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
 fn smooth(k: ShapeKind) -> bool {
     matches!(k, ShapeKind::Sphere | ShapeKind::Superellipsoid | ShapeKind::PolySuperellipsoid)
+}
+
+/// Particles made of a kernel swept by a ball that the GJK particle functors take: GJK particles
+/// and capsules (Section 5, Eq. 30).
+fn swept(k: ShapeKind) -> bool {
+    matches!(k, ShapeKind::GjkParticle | ShapeKind::Capsule)
 }
 
 impl GeomFunctor {
@@ -68,13 +75,9 @@ impl GeomFunctor {
                 smooth(a) && smooth(b) && (a == PolySuperellipsoid || b == PolySuperellipsoid)
             }
             GeomFunctor::WallPolySuperellipsoid => either(Wall, PolySuperellipsoid),
-            GeomFunctor::GjkParticle => {
-                (smooth(a) || a == GjkParticle)
-                    && (smooth(b) || b == GjkParticle)
-                    && (a == GjkParticle || b == GjkParticle)
-            }
-            GeomFunctor::WallGjkParticle => either(Wall, GjkParticle),
-            GeomFunctor::FacetGjkParticle => either(Facet, GjkParticle),
+            GeomFunctor::GjkParticle => (smooth(a) || swept(a)) && (smooth(b) || swept(b)) && (swept(a) || swept(b)),
+            GeomFunctor::WallGjkParticle => either(Wall, GjkParticle) || either(Wall, Capsule),
+            GeomFunctor::FacetGjkParticle => either(Facet, GjkParticle) || either(Facet, Capsule),
             GeomFunctor::FacetSphere => either(Facet, Sphere),
             GeomFunctor::FacetSuperquadrics => either(Facet, Superellipsoid),
             GeomFunctor::FacetPolySuperellipsoid => either(Facet, PolySuperellipsoid),

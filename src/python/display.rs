@@ -119,6 +119,7 @@ shape_display!(super::superquadrics::PySuperquadrics);
 shape_display!(super::superquadrics::PyPolySuperellipsoid);
 shape_display!(super::gjk::PyGjkParticle);
 shape_display!(super::gjk::PyFacet);
+shape_display!(super::capsule::PyCapsule);
 serializable!(super::body::PyBody);
 serializable!(super::body::PyState);
 serializable!(super::material::PyMaterial);

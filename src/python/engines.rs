@@ -242,6 +242,13 @@ functor_class!(
 );
 functor_class!(Bo1FacetAabb, "Bo1_Facet_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Facet) }, []);
 functor_class!(
+    Bo1CapsuleAabb,
+    "Bo1_Capsule_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound(ShapeKind::Capsule) },
+    []
+);
+functor_class!(
     Ig2GjkParticle,
     "Ig2_GJKParticle_GJKParticle_GJKParticleGeom",
     PyGeomFunctor,

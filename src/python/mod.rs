@@ -1,6 +1,7 @@
 //! PyO3 bindings (cargo feature `python`): the extension module `sudodem._core`.
 
 pub mod body;
+pub mod capsule;
 pub mod display;
 pub mod engines;
 pub mod gjk;
@@ -47,6 +48,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<superquadrics::PyContactGeometry>()?;
     m.add_class::<gjk::PyGjkParticle>()?;
     m.add_class::<gjk::PyFacet>()?;
+    m.add_class::<capsule::PyCapsule>()?;
+    m.add_class::<Bo1CapsuleAabb>()?;
     m.add_class::<Bo1SuperquadricsAabb>()?;
     m.add_class::<Bo1PolySuperellipsoidAabb>()?;
     m.add_class::<Ig2Superquadrics>()?;
@@ -93,6 +96,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(omega::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;
+    m.add_function(wrap_pyfunction!(capsule::_capsule, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_disk, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_wall, m)?)?;
     m.add_function(wrap_pyfunction!(omega::_unbalanced_force, m)?)?;

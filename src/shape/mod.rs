@@ -9,6 +9,7 @@
 //! one in `convex3!` (its variant); the narrow phase (by its [`ContactClass`]), the bounding box,
 //! the mass of its bodies, energy and the VTK/POV-Ray output follow.
 
+mod capsule;
 mod cone;
 mod cuboid;
 mod cylinder;
@@ -22,6 +23,7 @@ mod superellipsoid;
 pub mod traits;
 mod wall;
 
+pub use capsule::{Capsule, CapsuleSpec};
 pub use cone::Cone;
 pub use cuboid::Cuboid;
 pub use cylinder::Cylinder;
@@ -93,6 +95,8 @@ shape_kinds! {
     GjkParticle => "GJKParticle", "Bo1_GJKParticle_Aabb", boundary: false;
     /// A triangular facet (3D boundary).
     Facet => "Facet", "Bo1_Facet_Aabb", boundary: true;
+    /// A capsule: a segment swept by a ball (3D; an extension, not a SudoDEM shape).
+    Capsule => "Capsule", "Bo1_Capsule_Aabb", boundary: false;
 }
 
 impl ShapeKind {
@@ -205,6 +209,8 @@ shapes! {
         GjkParticle(GjkParticle) boxed 1,
         /// Triangular facet (a fixed boundary).
         Facet(Facet) boxed 1,
+        /// Capsule (a segment swept by a ball).
+        Capsule(Capsule) boxed 1,
     }
 }
 
@@ -227,6 +233,7 @@ macro_rules! convex3 {
             Shape3::PolySuperellipsoid($s) => $e,
             Shape3::GjkParticle($s) => $e,
             Shape3::Facet($s) => $e,
+            Shape3::Capsule($s) => $e,
             Shape3::Wall(_) => $w,
         }
     };
