@@ -9,6 +9,42 @@
 //! ([`collider::InsertionSortCollider`]) → narrow phase, contact physics and law
 //! ([`engine::InteractionLoop`]) → deterministic force assembly → integration
 //! ([`engine::NewtonIntegrator`]) → periodic engines.
+//!
+//! Shapes implement the traits of [`shape::traits`] ([`shape::ShapeGeometry`],
+//! [`shape::SupportMap`], [`shape::Solid`]); the contact dispatcher ([`contact::pair_algorithm`])
+//! picks the narrow phase from the two shapes' [`shape::ContactClass`]es.
+//!
+//! ```
+//! use sudodem::collider::BoundFunctor;
+//! use sudodem::law::{GeomFunctor, LawFunctor, PhysFunctor};
+//! use sudodem::prelude::*;
+//!
+//! // A capsule lying on the floor comes to rest on its side.
+//! let mut s: Scene<D3> = Scene::new();
+//! let frict = FrictMat { friction_angle: 0.5, density: 1000.0, ..Default::default() };
+//! let mat = s.add_material(Material::GjkParticle(KnKsMat { frict, kn: 1e4, ks: 7e3 })).unwrap();
+//! s.add_body(sudodem::utils::wall3(0.0, 2, 1, mat).unwrap()).unwrap();
+//! let capsule = Shape3::from(sudodem::shape::Capsule::new(0.01, 0.03).unwrap());
+//! let lying = Quat::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0);
+//! let b = sudodem::utils::superquadric(&s, capsule, Vec3::new(0.0, 0.0, 0.0105), lying, mat, 1.0).unwrap();
+//! let id = s.add_body(b).unwrap();
+//! s.add_engine(Engine::ForceResetter);
+//! s.add_engine(Engine::Collider(InsertionSortCollider::new(
+//!     vec![BoundFunctor(ShapeKind::Capsule), BoundFunctor(ShapeKind::Wall)],
+//!     -0.5,
+//! )));
+//! s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
+//!     vec![GeomFunctor::WallGjkParticle],
+//!     vec![PhysFunctor::GjkParticle],
+//!     vec![LawFunctor::GjkParticle],
+//! )));
+//! s.add_engine(Engine::Newton(NewtonIntegrator::new(0.3, [0.0, 0.0, -9.81])));
+//! s.dt = 1e-5;
+//! s.run(40_000).unwrap();
+//! let st = &s.bodies[id].state;
+//! let sag = st.mass * 9.81 / 1e4; // the static overlap m g / kn
+//! assert!((st.pos.z - (0.01 - sag)).abs() < 1e-6, "z = {}", st.pos.z);
+//! ```
 
 pub mod body;
 pub mod bounding_volume;
