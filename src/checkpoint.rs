@@ -22,11 +22,12 @@ use std::io::{Read, Write};
 pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// Version of the format written by this build. Version 2 added the bodies' display flags,
 /// `stop_at_time` and the given (outer) shape of GJK particles (the dimensions users give became
-/// the outer ones); files of version 1 cannot be read by this build (postcard is not
-/// self-describing, so a changed layout is a new version).
-pub const FORMAT_VERSION: u32 = 2;
+/// the outer ones); version 3 the interaction loops' narrow-phase tolerances
+/// ([`crate::contact::NarrowPhaseSettings`]) and the capsule shape. Older files cannot be read by
+/// this build (postcard is not self-describing, so a changed layout is a new version).
+pub const FORMAT_VERSION: u32 = 3;
 /// Oldest format version this build reads.
-pub const OLDEST_READABLE_VERSION: u32 = 2;
+pub const OLDEST_READABLE_VERSION: u32 = 3;
 const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]

@@ -16,16 +16,11 @@
 
 use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};
 use crate::contact::pcn::{pcn, pcn_from, tangents, Outcome, PcnOutput, PcnSettings};
+use crate::contact::settings::{HybridSettings, NarrowPhaseSettings};
 use crate::contact::support::Placed;
 use crate::math::{Real, Vec3};
 use crate::shape::ShapeGeometry;
 use serde::{Deserialize, Serialize};
-
-/// The erosion margin of a shape as a fraction of its smallest half-length.
-pub const MARGIN_FRACTION: Real = 0.5;
-
-/// PCN iterations after which the hybrid switches to GJK ("PCN converges slowly").
-pub const HYBRID_SWITCH: u32 = 10;
 
 /// Contact detection algorithm of the smooth-shape geometry functors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
@@ -61,23 +56,28 @@ impl Algorithm {
 
 /// GJK on the eroded shapes from the normal guess `c0`: Algorithm 2 with the erosion of
 /// Algorithm 3. The margins are sized from the overlap along `c0`, an upper bound of the
-/// penetration depth: `δA = δB = 0.6 (pA − pB)·c0` (capped at [`MARGIN_FRACTION`] of each
-/// shape's smallest half-length), so the kernels stay apart (the overlap lies in the margins) and
+/// penetration depth: `δA = δB = 0.6 (pA − pB)·c0` ([`HybridSettings::depth_fraction`], capped
+/// at [`HybridSettings::margin_fraction`] of each shape's smallest half-length), so the kernels stay apart (the overlap lies in the margins) and
 /// the erosion, exact where the surface's curvature radius exceeds the margin, errs only within a
 /// margin of the sharp edges. `iterations`/`support_calls` of the output count only this stage.
-pub fn eroded_gjk(a: &Placed, b: &Placed, c0: &Vec3) -> PcnOutput {
+pub fn eroded_gjk(a: &Placed, b: &Placed, c0: &Vec3, set: &HybridSettings) -> PcnOutput {
     let (pa0, pb0) = (a.support(c0), b.support(&-c0));
     let est = (pa0 - pb0).dot(c0);
     let start = PcnOutput { c: *c0, pa: pa0, pb: pb0, outcome: Outcome::Separated, iterations: 0, support_calls: 2 };
     if !(est > 0.0) {
         return start;
     }
-    let da = (0.6 * est).min(MARGIN_FRACTION * a.shape.smallest_half_length());
-    let db = (0.6 * est).min(MARGIN_FRACTION * b.shape.smallest_half_length());
+    let da = (set.depth_fraction * est).min(set.margin_fraction * a.shape.smallest_half_length());
+    let db = (set.depth_fraction * est).min(set.margin_fraction * b.shape.smallest_half_length());
     let sa = |n: &Vec3| a.support(n) - n * (da / n.norm());
     let sb = |n: &Vec3| b.support(n) - n * (db / n.norm());
-    let set = GjkSettings { rel_tol: 1e-10, separation: da + db, abs_tol: 1e-12 * (da + db), max_iterations: 64 };
-    let g = gjk_distance(sa, sb, &-c0, &set);
+    let gs = GjkSettings {
+        rel_tol: set.gjk_rel_tol,
+        separation: da + db,
+        abs_tol: set.gjk_abs_tol * (da + db),
+        max_iterations: set.gjk_max_iterations,
+    };
+    let g = gjk_distance(sa, sb, &-c0, &gs);
     let calls = 2 + 2 * g.iterations;
     let fallback = PcnOutput { outcome: Outcome::Slow, iterations: g.iterations, support_calls: calls, ..start };
     match g.status {
@@ -122,25 +122,23 @@ fn eval(a: &Placed, b: &Placed, c: Vec3, outcome: Outcome) -> PcnOutput {
 
 /// Tolerance on the overlap below which two normals count as equally good.
 #[inline]
-fn f_tol(a: &Placed, b: &Placed) -> Real {
-    1e-12 * (a.bound + b.bound)
+fn f_tol(a: &Placed, b: &Placed, set: &HybridSettings) -> Real {
+    set.overlap_tol * (a.bound + b.bound)
 }
 
-/// Probe step of [`probe`] [rad].
-const PROBE_STEP: Real = 1e-5;
-
 /// Is `x` a local minimum of the overlap (to the probe resolution)? Evaluates the overlap at
-/// four normals tilted by [`PROBE_STEP`] and returns the best of them if it is lower (a direction
+/// four normals tilted by [`HybridSettings::probe_step`] and returns the best of them if it is lower (a direction
 /// of descent), `None` when none is: `x` is then a minimum, possibly at a kink of the overlap
 /// function (flat faces, pointy tips), where `d` is not parallel to `c` and the angle test of
 /// Algorithm 1 can never pass.
-fn probe(a: &Placed, b: &Placed, x: &PcnOutput, calls: &mut u32) -> Option<PcnOutput> {
+fn probe(a: &Placed, b: &Placed, x: &PcnOutput, calls: &mut u32, set: &HybridSettings) -> Option<PcnOutput> {
     let (t1, t2) = tangents(&x.c);
     let f0 = x.depth();
-    let tol = f_tol(a, b);
+    let tol = f_tol(a, b, set);
+    let step = set.probe_step;
     let mut best: Option<PcnOutput> = None;
     for (u, v) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-        let c = (x.c + t1 * (u * PROBE_STEP) + t2 * (v * PROBE_STEP)).normalize();
+        let c = (x.c + t1 * (u * step) + t2 * (v * step)).normalize();
         let e = eval(a, b, c, Outcome::Touching);
         *calls += 2;
         let f = e.depth();
@@ -156,10 +154,17 @@ fn probe(a: &Placed, b: &Placed, x: &PcnOutput, calls: &mut u32) -> Option<PcnOu
 /// overlap is not smooth. Ends when the simplex has shrunk below 1e-7 rad and its values agree to
 /// the overlap tolerance, after 200 evaluations, or as soon as a negative overlap proves the
 /// shapes apart.
-fn nelder_mead(a: &Placed, b: &Placed, start: &PcnOutput, step: Real, calls: &mut u32, iters: &mut u32) -> PcnOutput {
+fn nelder_mead(
+    a: &Placed,
+    b: &Placed,
+    start: &PcnOutput,
+    step: Real,
+    calls: &mut u32,
+    iters: &mut u32,
+    tol: Real,
+) -> PcnOutput {
     let c0 = start.c;
     let (t1, t2) = tangents(&c0);
-    let tol = f_tol(a, b);
     let at = |u: Real, v: Real, calls: &mut u32| -> (PcnOutput, Real) {
         *calls += 2;
         let e = eval(a, b, (c0 + t1 * u + t2 * v).normalize(), Outcome::Touching);
@@ -222,7 +227,7 @@ fn nelder_mead(a: &Placed, b: &Placed, start: &PcnOutput, step: Real, calls: &mu
 /// Make sure a touching estimate is a local minimum of the overlap: accept it when `d` is along
 /// `c` (Algorithm 1's criterion) or when no probe lowers the overlap; otherwise minimise the
 /// overlap directly ([`nelder_mead`]) from the best probe.
-fn settle(a: &Placed, b: &Placed, x: PcnOutput) -> PcnOutput {
+fn settle(a: &Placed, b: &Placed, x: PcnOutput, set: &NarrowPhaseSettings) -> PcnOutput {
     if x.outcome == Outcome::Separated {
         return x;
     }
@@ -231,14 +236,14 @@ fn settle(a: &Placed, b: &Placed, x: PcnOutput) -> PcnOutput {
     let done = |y: PcnOutput, calls: u32, iters: u32| PcnOutput { support_calls: calls, iterations: iters, ..y };
     let d = x.pb - x.pa;
     let dn = d.norm();
-    if -d.dot(&x.c) >= dn * PcnSettings::default().angle_tol.cos() {
+    if -d.dot(&x.c) >= dn * set.pcn.angle_tol.cos() {
         return done(PcnOutput { outcome: Outcome::Touching, ..x }, calls, iters);
     }
-    match probe(a, b, &x, &mut calls) {
+    match probe(a, b, &x, &mut calls, &set.hybrid) {
         None => done(PcnOutput { outcome: Outcome::Kink, ..x }, calls, iters),
         Some(better) => {
             let step = (x.c - better.c).norm().max(1e-3);
-            let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters);
+            let y = nelder_mead(a, b, &better, step, &mut calls, &mut iters, f_tol(a, b, &set.hybrid));
             let kink = if y.outcome == Outcome::Separated { Outcome::Separated } else { Outcome::Kink };
             done(PcnOutput { outcome: kink, ..y }, calls, iters)
         }
@@ -248,12 +253,19 @@ fn settle(a: &Placed, b: &Placed, x: PcnOutput) -> PcnOutput {
 /// Run the chosen algorithm from the normal guess `c0`; `warm_kink` says that `c0` is the normal
 /// of the previous step, found at a kink minimum ([`Outcome::Kink`]), where the hybrid first
 /// checks whether it still is one. Returns the result and whether GJK ran.
-pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) -> (PcnOutput, bool) {
+pub fn run(
+    a: &Placed,
+    b: &Placed,
+    c0: &Vec3,
+    algo: Algorithm,
+    warm_kink: bool,
+    all: &NarrowPhaseSettings,
+) -> (PcnOutput, bool) {
     match algo {
-        Algorithm::Pcn => (pcn(a, b, c0, &PcnSettings::default()), false),
-        Algorithm::Gjk => (settle(a, b, eroded_gjk(a, b, c0)), true),
+        Algorithm::Pcn => (pcn(a, b, c0, &all.pcn), false),
+        Algorithm::Gjk => (settle(a, b, eroded_gjk(a, b, c0, &all.hybrid), all), true),
         Algorithm::Hybrid => {
-            let set = PcnSettings { max_iterations: HYBRID_SWITCH, ..PcnSettings::default() };
+            let set = PcnSettings { max_iterations: all.hybrid.switch_iterations, ..all.pcn };
             if warm_kink {
                 // A contact that was at a kink minimum stays there: accept it if still minimal.
                 let x = eval(a, b, *c0, Outcome::Touching);
@@ -262,29 +274,29 @@ pub fn run(a: &Placed, b: &Placed, c0: &Vec3, algo: Algorithm, warm_kink: bool) 
                     return (PcnOutput { outcome: Outcome::Separated, ..x }, false);
                 }
                 let mut calls = 2;
-                if -d.dot(c0) < d.norm() * set.angle_tol.cos() && probe(a, b, &x, &mut calls).is_none() {
+                if -d.dot(c0) < d.norm() * set.angle_tol.cos() && probe(a, b, &x, &mut calls, &all.hybrid).is_none() {
                     return (PcnOutput { support_calls: calls, outcome: Outcome::Kink, ..x }, false);
                 }
                 let p = pcn_from(a, b, c0, Some((x.pa, x.pb)), &set);
                 let p = PcnOutput { support_calls: p.support_calls + calls, ..p };
-                return finish_hybrid(a, b, p);
+                return finish_hybrid(a, b, p, all);
             }
             let p = pcn(a, b, c0, &set);
-            finish_hybrid(a, b, p)
+            finish_hybrid(a, b, p, all)
         }
     }
 }
 
 /// The hybrid after its PCN stage `p`: done unless PCN converged slowly, else GJK on the eroded
 /// shapes from PCN's normal and the check of [`settle`].
-fn finish_hybrid(a: &Placed, b: &Placed, p: PcnOutput) -> (PcnOutput, bool) {
+fn finish_hybrid(a: &Placed, b: &Placed, p: PcnOutput, all: &NarrowPhaseSettings) -> (PcnOutput, bool) {
     if p.outcome != Outcome::Slow {
         return (p, false);
     }
-    let g = eroded_gjk(a, b, &p.c);
+    let g = eroded_gjk(a, b, &p.c, &all.hybrid);
     // Every normal's overlap bounds the depth from above: continue from the better one.
     let best = if g.outcome == Outcome::Separated || g.depth() < p.depth() { g } else { p };
     let best =
         PcnOutput { iterations: p.iterations + g.iterations, support_calls: p.support_calls + g.support_calls, ..best };
-    (settle(a, b, best), true)
+    (settle(a, b, best, all), true)
 }

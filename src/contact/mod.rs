@@ -15,6 +15,7 @@ pub mod epa;
 pub mod gjk;
 pub mod hybrid;
 pub mod pcn;
+pub mod settings;
 pub mod smooth;
 mod sphere_sphere;
 pub mod sphero;
@@ -24,6 +25,7 @@ mod wall_sphere;
 
 pub use dispatch::{pair_algorithm, PairAlgorithm};
 pub use hybrid::Algorithm;
+pub use settings::{HybridSettings, NarrowPhaseSettings, SweptSettings};
 pub use sphere_sphere::sphere_sphere;
 pub use stats::{ContactStats, StatsSink};
 pub use wall_sphere::wall_sphere;
@@ -77,6 +79,8 @@ pub struct PairQuery<'a, D: Dim> {
     pub warm_kink: bool,
     /// Algorithm for the iterative pairs.
     pub algo: Algorithm,
+    /// Tolerances of the iterative pairs.
+    pub settings: &'a NarrowPhaseSettings,
 }
 
 /// Contact detection between two shapes of a dimension.
@@ -136,9 +140,9 @@ impl NarrowPhase<D3> for Shape3 {
                 match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                     (Some(pa), Some(pb)) => {
                         let (t, s) = if algo == PairAlgorithm::SweptKernels {
-                            sphero::sphero_pair(&pa, &pb, q.warm)
+                            sphero::sphero_pair(&pa, &pb, q.warm, &q.settings.swept)
                         } else {
-                            smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo)
+                            smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo, q.settings)
                         };
                         (t, Some(s))
                     }
@@ -194,13 +198,37 @@ pub fn query(
     algo: Algorithm,
     warm: Option<&Vec3>,
 ) -> (Option<Touch<D3>>, QueryStats) {
+    query_with(a, pos_a, ori_a, b, pos_b, ori_b, algo, warm, &NarrowPhaseSettings::default())
+}
+
+/// [`query`] with the given tolerances.
+#[allow(clippy::too_many_arguments)]
+pub fn query_with(
+    a: &Shape3,
+    pos_a: &Vec3,
+    ori_a: &Quat,
+    b: &Shape3,
+    pos_b: &Vec3,
+    ori_b: &Quat,
+    algo: Algorithm,
+    warm: Option<&Vec3>,
+    settings: &NarrowPhaseSettings,
+) -> (Option<Touch<D3>>, QueryStats) {
     let sa = State::<D3> { pos: *pos_a, ori: *ori_a, ..Default::default() };
     let sb = State::<D3> { pos: *pos_b, ori: *ori_b, ..Default::default() };
     if b.kind().first_rank() < a.kind().first_rank() {
         // The functors take walls first: swap, then express the result from a to b again.
         let w = warm.map(|n| -n);
         let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
-        let (t, s) = Shape3::collide(b, &sb, &pb, a, &sa, &pa, &PairQuery { warm: w.as_ref(), warm_kink: false, algo });
+        let (t, s) = Shape3::collide(
+            b,
+            &sb,
+            &pb,
+            a,
+            &sa,
+            &pa,
+            &PairQuery { warm: w.as_ref(), warm_kink: false, algo, settings },
+        );
         let t = t.map(|t| Touch {
             normal: -t.normal,
             point1: t.point2,
@@ -211,6 +239,6 @@ pub fn query(
         return (t, s.unwrap_or_default());
     }
     let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
-    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, warm_kink: false, algo });
+    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, warm_kink: false, algo, settings });
     (t, s.unwrap_or_default())
 }

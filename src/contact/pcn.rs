@@ -18,7 +18,7 @@ use crate::contact::support::Placed;
 use crate::math::{Real, Vec3};
 
 /// Settings of [`pcn`].
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PcnSettings {
     /// Iteration limit (for the hybrid, the point where PCN counts as converging slowly).
     pub max_iterations: u32,

@@ -17,10 +17,11 @@ pub fn smooth_pair(
     warm: Option<&Vec3>,
     warm_kink: bool,
     algo: Algorithm,
+    settings: &super::NarrowPhaseSettings,
 ) -> (Option<Touch<D3>>, QueryStats) {
     let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
     let c0 = a.start_normal(b, warm);
-    let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink);
+    let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink, settings);
     let stats = QueryStats {
         iterations: out.iterations,
         support_calls: out.support_calls,

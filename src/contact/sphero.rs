@@ -12,6 +12,7 @@
 
 use super::epa::{epa_penetration, EpaSettings};
 use super::gjk::{gjk_distance, GjkSettings, GjkStatus};
+use super::settings::SweptSettings;
 use super::support::Placed;
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
@@ -35,14 +36,24 @@ pub(crate) fn pressure_centre(b: &Placed, c: &Vec3, on: &Vec3) -> Option<Vec3> {
 
 /// Contact of two placed sphero-shapes (A is body 1; a facet is always A). `warm` is the normal
 /// of the previous step (from A to B); without it GJK starts from the line of centres.
-pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch<D3>>, QueryStats) {
+pub fn sphero_pair(
+    a: &Placed,
+    b: &Placed,
+    warm: Option<&Vec3>,
+    set: &SweptSettings,
+) -> (Option<Touch<D3>>, QueryStats) {
     let c0 = a.start_normal(b, warm);
     let (ma, mb) = (a.margin, b.margin);
     let scale = a.bound + b.bound;
-    let set = GjkSettings { rel_tol: 1e-12, separation: ma + mb, abs_tol: 1e-12 * scale, max_iterations: 128 };
+    let gs = GjkSettings {
+        rel_tol: set.gjk_rel_tol,
+        separation: ma + mb,
+        abs_tol: set.gjk_abs_tol * scale,
+        max_iterations: set.gjk_max_iterations,
+    };
     let sa = |n: &Vec3| a.kernel_support(n);
     let sb = |n: &Vec3| b.kernel_support(n);
-    let g = gjk_distance(sa, sb, &-c0, &set);
+    let g = gjk_distance(sa, sb, &-c0, &gs);
     let mut stats = QueryStats {
         iterations: g.iterations,
         support_calls: 2 * g.iterations,
@@ -69,7 +80,7 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
     };
     match g.status {
         GjkStatus::Separated => (None, stats),
-        GjkStatus::Converged | GjkStatus::MaxIterations if g.distance > set.abs_tol => {
+        GjkStatus::Converged | GjkStatus::MaxIterations if g.distance > gs.abs_tol => {
             if g.distance >= ma + mb {
                 return (None, stats);
             }
@@ -80,7 +91,7 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
                 // the two parallel faces; act at the centre of pressure instead (the kernel's
                 // boundary points weighted by how far they reach into the margin zone), which
                 // keeps a particle resting on its face from being tipped.
-                if (a.rot * f.normal()).dot(&c).abs() > 1.0 - 1e-9 {
+                if (a.rot * f.normal()).dot(&c).abs() > 1.0 - set.face_parallel_tol {
                     if let Some(cp) = pressure_centre(b, &c, &g.pa) {
                         p2 = cp - c * (c.dot(&(cp - g.pb)) + mb);
                         p1 = p2 + c * (ma + mb - g.distance);
@@ -101,8 +112,13 @@ pub fn sphero_pair(a: &Placed, b: &Placed, warm: Option<&Vec3>) -> (Option<Touch
                 return (touch(c, point2 + c * depth, point2), stats);
             }
             stats.used_epa = true;
-            let set = EpaSettings { rel_tol: 1e-9, abs_tol: 1e-13 * scale, max_iterations: 256, max_faces: 1024 };
-            let c = match epa_penetration(sa, sb, &c0, &set) {
+            let es = EpaSettings {
+                rel_tol: set.epa_rel_tol,
+                abs_tol: set.epa_abs_tol * scale,
+                max_iterations: set.epa_max_iterations,
+                max_faces: set.epa_max_faces,
+            };
+            let c = match epa_penetration(sa, sb, &c0, &es) {
                 Some(e) => {
                     stats.iterations += e.iterations;
                     stats.support_calls += e.support_calls;

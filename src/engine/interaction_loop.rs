@@ -3,7 +3,7 @@
 
 use crate::body::Body;
 use crate::contact::support::Pose;
-use crate::contact::{Algorithm, ContactStats, NarrowPhase, PairQuery, StatsSink};
+use crate::contact::{Algorithm, ContactStats, NarrowPhase, NarrowPhaseSettings, PairQuery, StatsSink};
 use crate::error::SimError;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
 use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
@@ -23,6 +23,8 @@ pub struct InteractionLoop {
     pub phys_functors: Vec<PhysFunctor>,
     /// Laws (the first one is used).
     pub law_functors: Vec<LawFunctor>,
+    /// Tolerances of the narrow phase (saved with the scene).
+    pub settings: NarrowPhaseSettings,
     #[serde(skip)]
     checked_version: Option<u64>,
     /// Per body: centre and bounding radius (infinite for unbounded shapes), refreshed every
@@ -50,6 +52,7 @@ impl InteractionLoop {
             geom_functors: geom,
             phys_functors: phys,
             law_functors: law,
+            settings: NarrowPhaseSettings::default(),
             checked_version: None,
             spheres: vec![],
             poses: vec![],
@@ -297,6 +300,7 @@ fn update_interaction<D: Dim>(
         warm: i.contact.as_ref().map(|c| &c.geom.normal),
         warm_kink: i.contact.as_ref().is_some_and(|c| c.geom.kink),
         algo: lp.algos[k1.index()][k2.index()],
+        settings: &lp.settings,
     };
     let def = Pose::default();
     let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
