@@ -259,7 +259,7 @@ impl PyBody {
     }
     /// The real interactions (touching contacts) of this body, as `Interaction` objects
     /// (`i.id1`, `i.id2`, `i.geom`, `i.phys`), as SudoDEM's `Body.intrs()`.
-    fn intrs(&self, py: Python<'_>) -> PyResult<Vec<super::omega::PyInteraction>> {
+    fn intrs(&self, py: Python<'_>) -> PyResult<Vec<super::views::PyInteraction>> {
         let (h, id) = match &*self.inner.lock().unwrap() {
             BodyInner::Attached(h, id, gen) => {
                 check_generation(h, *id, *gen)?;
@@ -271,7 +271,7 @@ impl PyBody {
             let mut g = h.lock(py);
             crate::with_scene!(&mut *g, s, D => s.interactions.list.iter().filter(|i| i.is_real() && (i.id1 == id || i.id2 == id)).map(|i| (i.id1, i.id2)).collect())
         };
-        Ok(pairs.into_iter().map(|(a, b)| super::omega::PyInteraction::new(h.clone(), a, b)).collect())
+        Ok(pairs.into_iter().map(|(a, b)| super::views::PyInteraction::new(h.clone(), a, b)).collect())
     }
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let id = self.id();

@@ -2,8 +2,8 @@
 //! behind `utils.capsule`.
 
 use super::body::{finish_body, BodyInner, PyBody};
+use super::constructors::mat_density;
 use super::handle::sim_err;
-use super::omega::mat_density;
 use super::superquadrics::body3;
 use super::values::{extract_arr, extract_quat, Vector3};
 use crate::body::{Body, State};

@@ -4,8 +4,8 @@
 //! and `utils.facet`.
 
 use super::body::{finish_body, BodyInner, PyBody};
+use super::constructors::mat_density;
 use super::handle::sim_err;
-use super::omega::mat_density;
 use super::superquadrics::body3;
 use super::values::{extract_quat, Quaternion, Vector3};
 use crate::body::{Body, State};

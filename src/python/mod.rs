@@ -2,6 +2,8 @@
 
 pub mod body;
 pub mod capsule;
+pub mod constructors;
+pub mod containers;
 pub mod display;
 pub mod engines;
 pub mod gjk;
@@ -9,8 +11,10 @@ pub mod handle;
 pub mod material;
 pub mod omega;
 pub mod omega_compat;
+pub mod run;
 pub mod superquadrics;
 pub mod values;
+pub mod views;
 pub mod vtk;
 
 #[allow(unused_imports)]
@@ -25,13 +29,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<values::Vector2>()?;
     m.add_class::<values::Quaternion>()?;
     m.add_class::<omega::Omega>()?;
-    m.add_class::<omega::BodyContainer>()?;
-    m.add_class::<omega::InteractionContainer>()?;
-    m.add_class::<omega::MaterialContainer>()?;
-    m.add_class::<omega::ForceContainer>()?;
-    m.add_class::<omega::PyInteraction>()?;
-    m.add_class::<omega::ScGeom>()?;
-    m.add_class::<omega::FrictPhys>()?;
+    m.add_class::<containers::BodyContainer>()?;
+    m.add_class::<containers::InteractionContainer>()?;
+    m.add_class::<containers::MaterialContainer>()?;
+    m.add_class::<containers::ForceContainer>()?;
+    m.add_class::<views::PyInteraction>()?;
+    m.add_class::<views::ScGeom>()?;
+    m.add_class::<views::FrictPhys>()?;
     m.add_class::<body::PyBody>()?;
     m.add_class::<body::PyState>()?;
     m.add_class::<body::PySphere>()?;
@@ -93,15 +97,15 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyInteractionLoop>()?;
     m.add_class::<PyNewton>()?;
     m.add_class::<PyPyRunner>()?;
-    m.add_function(wrap_pyfunction!(omega::_sphere, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;
     m.add_function(wrap_pyfunction!(capsule::_capsule, m)?)?;
-    m.add_function(wrap_pyfunction!(omega::_disk, m)?)?;
-    m.add_function(wrap_pyfunction!(omega::_wall, m)?)?;
-    m.add_function(wrap_pyfunction!(omega::_unbalanced_force, m)?)?;
-    m.add_function(wrap_pyfunction!(omega::_kinetic_energy, m)?)?;
-    m.add_function(wrap_pyfunction!(omega::set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_disk, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_wall, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_unbalanced_force, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_kinetic_energy, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_superquadric, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact_stats, m)?)?;

@@ -91,7 +91,7 @@ impl Omega {
 macro_rules! clump_method_not_available {
     ($rust:ident, $py:literal) => {
         #[pymethods]
-        impl super::omega::BodyContainer {
+        impl super::containers::BodyContainer {
             #[doc = concat!("`O.bodies.", $py, "`: clumps are not available in sudodem yet (raises `NotYetAvailableError`).")]
             #[pyo3(name = $py, signature = (*args, **kwargs))]
             fn $rust(

@@ -3,8 +3,9 @@
 //! query behind `sudodem.contact` and the narrow-phase statistics.
 
 use super::body::{body_do, finish_body, BodyInner, PyBody};
+use super::constructors::mat_density;
 use super::handle::{sim_err, AnyScene};
-use super::omega::{global, mat_density};
+use super::omega::global;
 use super::values::{extract_quat, Quaternion, Vector2, Vector3};
 use crate::body::{Body, State};
 use crate::contact::{query, Algorithm};

@@ -1,0 +1,156 @@
+//! Body constructors (`_sphere`, `_disk`, `_wall`) and module-level functions of `sudodem._core`
+//! (`_unbalanced_force`, `_kinetic_energy`, `setNumThreads`).
+
+use super::body::{finish_body, BodyInner, PyBody};
+use super::handle::sim_err;
+use super::material::PyMaterial;
+use super::omega::global;
+use super::values::{extract_arr, finite, type_name};
+use crate::math::{Dim, Linear, D2, D3};
+use crate::scene::Scene;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+
+/// Density of a Python material object (TypeError for anything else).
+pub(crate) fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let pm = m
+        .cast::<PyMaterial>()
+        .map_err(|_| PyTypeError::new_err(format!("material must be a Material, got {}", type_name(m))))?;
+    pm.borrow().with(py, |m, _| Ok(m.density()))
+}
+
+/// A sphere body (not yet in the scene): `_sphere(center, radius, material, ...)`.
+#[pyfunction]
+#[pyo3(signature = (center, radius, material, dynamic = None, fixed = false, mask = 1, color = None))]
+pub fn _sphere(
+    py: Python<'_>,
+    center: &Bound<'_, PyAny>,
+    radius: f64,
+    material: &Bound<'_, PyAny>,
+    dynamic: Option<bool>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    let c = extract_arr::<3>(center, "center")?;
+    let rho = mat_density(py, material)?;
+    let shape = crate::shape::Sphere::new(radius).map_err(sim_err)?;
+    let m = rho * shape.volume();
+    let st = crate::body::State::<D3> {
+        pos: c.into(),
+        mass: m,
+        inertia: nalgebra::Vector3::repeat(shape.sphere_inertia(m)),
+        ..Default::default()
+    };
+    let mut b = crate::body::Body::new(crate::shape::Shape3::Sphere(shape), 0, st);
+    finish_body(&mut b, dynamic, fixed, mask, color)?;
+    Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))) })
+}
+
+/// A disk body, 2D (not yet in the scene).
+#[pyfunction]
+#[pyo3(signature = (center, radius, material, z_dim = 1.0, dynamic = None, fixed = false, mask = 1, color = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _disk(
+    py: Python<'_>,
+    center: &Bound<'_, PyAny>,
+    radius: f64,
+    material: &Bound<'_, PyAny>,
+    z_dim: f64,
+    dynamic: Option<bool>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    let c = extract_arr::<2>(center, "center")?;
+    if !(z_dim.is_finite() && z_dim > 0.0) {
+        return Err(PyValueError::new_err(format!("z_dim = {z_dim} is out of range: must be a finite number > 0")));
+    }
+    let rho = mat_density(py, material)?;
+    let shape = crate::shape::Sphere::new(radius).map_err(sim_err)?;
+    let m = rho * shape.area() * z_dim;
+    let st = crate::body::State::<D2> { pos: c.into(), mass: m, inertia: shape.disk_inertia(m), ..Default::default() };
+    let mut b = crate::body::Body::new(crate::shape::Shape2::Disk(shape), 0, st);
+    finish_body(&mut b, dynamic, fixed, mask, color)?;
+    Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own2(b, Some(material.clone().unbind()))) })
+}
+
+/// A wall body (not yet in the scene); `dim` is 2 or 3.
+#[pyfunction]
+#[pyo3(signature = (position, axis, sense, material, dim = 3, mask = 1, color = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _wall(
+    position: &Bound<'_, PyAny>,
+    axis: i64,
+    sense: i64,
+    material: &Bound<'_, PyAny>,
+    dim: usize,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<PyBody> {
+    if !(0..dim as i64).contains(&axis) {
+        return Err(PyValueError::new_err(format!("axis = {axis} is out of range: must be 0..{} ({dim}D)", dim - 1)));
+    }
+    if !(-1..=1).contains(&sense) {
+        return Err(PyValueError::new_err(format!("sense = {sense} is out of range: must be -1, 0 or 1")));
+    }
+    let p: f64 = match position.extract::<f64>() {
+        Ok(x) => x,
+        Err(_) => {
+            if dim == 3 {
+                extract_arr::<3>(position, "position")?[axis as usize]
+            } else {
+                extract_arr::<2>(position, "position")?[axis as usize]
+            }
+        }
+    };
+    finite(p, "position")?;
+    let inner = if dim == 3 {
+        let mut b = crate::utils::wall3(p, axis as usize, sense as i32, 0).map_err(sim_err)?;
+        finish_body(&mut b, Some(false), true, mask, color)?;
+        BodyInner::Own3(b, Some(material.clone().unbind()))
+    } else {
+        let mut b = crate::utils::wall2(p, axis as usize, sense as i32, 0).map_err(sim_err)?;
+        finish_body(&mut b, Some(false), true, mask, color)?;
+        BodyInner::Own2(b, Some(material.clone().unbind()))
+    };
+    Ok(PyBody { inner: std::sync::Mutex::new(inner) })
+}
+
+fn gravity_of<D: Dim>(s: &Scene<D>) -> <D as Dim>::V {
+    for e in &s.engines {
+        if let crate::engine::Engine::Newton(n) = &e.engine {
+            return <D as Dim>::V::from_slice(&n.gravity[..D::N]);
+        }
+    }
+    <D as Dim>::V::zero()
+}
+
+/// Unbalanced force of the scene of dimension `dim` (see `Scene::unbalanced_force`).
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _unbalanced_force(py: Python<'_>, dim: usize) -> f64 {
+    let h = global(dim);
+    let mut g = h.lock(py);
+    crate::with_scene!(&mut *g, s, D => { let gv = gravity_of(s); s.unbalanced_force(&gv) })
+}
+
+/// Kinetic energy of the scene of dimension `dim`.
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _kinetic_energy(py: Python<'_>, dim: usize) -> f64 {
+    let h = global(dim);
+    let mut g = h.lock(py);
+    crate::with_scene!(&mut *g, s, D => s.kinetic_energy())
+}
+
+/// Use `n` worker threads.
+#[pyfunction]
+#[pyo3(name = "setNumThreads")]
+pub fn set_num_threads(n: i64) -> PyResult<()> {
+    let max = crate::parallel::MAX_THREADS as i64;
+    if !(1..=max).contains(&n) {
+        return Err(PyValueError::new_err(format!("n = {n} is out of range: must be in [1, {max}] (worker threads)")));
+    }
+    crate::parallel::set_num_threads(n as usize).map_err(sim_err)
+}

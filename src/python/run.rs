@@ -1,0 +1,294 @@
+//! The run loop of `O.run` / `O.step` / `O.wait` / `O.pause`: in the calling thread with the GIL
+//! released, or in a background thread.
+
+use super::engines::{PyEngine, PyPyRunner};
+use super::handle::{sim_err, SceneHandle};
+use super::omega::Omega;
+use crate::math::Dim;
+use crate::scene::{Scene, Yield};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use std::sync::atomic::Ordering;
+use std::sync::Arc;
+use std::time::Duration;
+
+thread_local! {
+    /// Set while this thread runs the simulation loop (a PyRunner called from it must not wait
+    /// for the loop to end).
+    static IN_DRIVE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Clears `running` (and the in-loop mark) however the loop ends, panics included.
+struct RunGuard<'a>(&'a SceneHandle);
+impl Drop for RunGuard<'_> {
+    fn drop(&mut self) {
+        IN_DRIVE.with(|f| f.set(false));
+        self.0.running.store(false, Ordering::SeqCst);
+    }
+}
+
+/// Is this thread running the simulation loop (a PyRunner called from it)?
+pub(crate) fn in_drive() -> bool {
+    IN_DRIVE.with(|f| f.get())
+}
+
+/// A progress bar on stderr for `O.run(n, wait=True)` on a terminal: steps done, steps/s, ETA.
+struct Progress {
+    start_iter: u64,
+    target: u64,
+    t0: std::time::Instant,
+    last: std::time::Instant,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(start_iter: u64, target: u64) -> Self {
+        let now = std::time::Instant::now();
+        Progress { start_iter, target, t0: now, last: now, shown: false }
+    }
+    /// Redraw at most every 0.25 s, and only once the run has lasted 1 s (short runs stay quiet).
+    fn update(&mut self, iter: u64, done: bool) {
+        use std::io::Write;
+        let now = std::time::Instant::now();
+        let el = now.duration_since(self.t0).as_secs_f64();
+        if !done && (el < 1.0 || now.duration_since(self.last).as_secs_f64() < 0.25) {
+            return;
+        }
+        if done && !self.shown {
+            return;
+        }
+        self.last = now;
+        self.shown = true;
+        let total = (self.target - self.start_iter).max(1);
+        let n = iter.saturating_sub(self.start_iter).min(total);
+        let frac = n as f64 / total as f64;
+        let rate = n as f64 / el.max(1e-9);
+        let eta = if rate > 0.0 { (total - n) as f64 / rate } else { f64::INFINITY };
+        let w = 30usize;
+        let filled = ((frac * w as f64) as usize).min(w);
+        let bar: String = "#".repeat(filled) + &".".repeat(w - filled);
+        let mut e = std::io::stderr();
+        let _ = write!(e, "\r[{bar}] {:5.1}% {n}/{total} steps, {rate:.0} steps/s, ETA {eta:.0} s ", 100.0 * frac);
+        if done {
+            let _ = writeln!(e);
+        }
+        let _ = e.flush();
+    }
+}
+
+fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: bool) -> PyResult<()> {
+    IN_DRIVE.with(|f| f.set(true));
+    let _guard = RunGuard(h);
+    let mut bar: Option<Progress> = None;
+    if progress {
+        if let Some(t) = target {
+            let it = { crate::with_scene!(&*h.lock_nogil(), s, D => s.iter) };
+            bar = Some(Progress::new(it, t));
+        }
+    }
+    loop {
+        let (r, iter) = {
+            let mut g = h.lock_nogil();
+            crate::with_scene!(&mut *g, s, D => (s.advance(target, &h.stop, Some(Duration::from_millis(20))), s.iter))
+        };
+        match r.map_err(sim_err)? {
+            Yield::Done => {
+                if let Some(b) = bar.as_mut() {
+                    b.update(iter, true);
+                }
+                return Ok(());
+            }
+            Yield::Slice => {
+                if let Some(b) = bar.as_mut() {
+                    b.update(iter, false);
+                }
+                if foreground {
+                    Python::attach(|py| py.check_signals())?;
+                }
+                if h.waiters.load(Ordering::SeqCst) > 0 {
+                    std::thread::sleep(Duration::from_micros(300));
+                }
+            }
+            Yield::External(k) => Python::attach(|py| -> PyResult<()> {
+                let eng = h.py_engines.lock().unwrap().get(k).map(|e| e.clone_ref(py));
+                if let Some(e) = eng {
+                    if let Ok(r) = e.bind(py).cast::<PyPyRunner>() {
+                        r.borrow().call(py)?;
+                    }
+                }
+                Ok(())
+            })?,
+        }
+    }
+}
+
+/// Stability estimate of the explicit integration: `sqrt(m / k)` for the lightest dynamic body and
+/// the stiffest contact stiffness any material gives (`Kn` of stiffness materials, `young · r` of
+/// `FrictMat` for that body's radius); the leapfrog of a spring–mass pair is stable for
+/// `ω dt < 2` with `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`. `None` without bodies or stiffness.
+fn stability_time_step<D: Dim>(s: &Scene<D>) -> Option<(f64, usize)> {
+    use crate::shape::ShapeGeometry;
+    let mut best: Option<(f64, usize)> = None;
+    for b in s.bodies.iter().filter(|b| b.dynamic && b.state.mass > 0.0) {
+        let r = b.shape.equivalent_radius().unwrap_or(0.0);
+        let k = s
+            .materials
+            .iter()
+            .map(|m| match m.stiffness() {
+                Some((kn, _)) => kn,
+                None => m.frict().young * r,
+            })
+            .fold(0.0, f64::max);
+        if k > 0.0 {
+            let t = (b.state.mass / k).sqrt();
+            if best.is_none_or(|x| t < x.0) {
+                best = Some((t, b.id));
+            }
+        }
+    }
+    best
+}
+
+impl Omega {
+    /// `O.run` with its arguments converted.
+    #[allow(non_snake_case)]
+    fn run_impl(&self, py: Python<'_>, nSteps: i64, wait: bool, quiet: bool) -> PyResult<()> {
+        if nSteps < -1 {
+            return Err(PyValueError::new_err(format!(
+                "nSteps = {nSteps} is out of range: must be >= 0, or -1 to run until paused / stopAtIter / stopAtTime"
+            )));
+        }
+        if self.h.running.load(Ordering::SeqCst) {
+            if wait {
+                return Err(PyRuntimeError::new_err(
+                    "O.run(..., wait=True): a run is already in progress (O.wait() or O.pause() first)",
+                ));
+            }
+            return Ok(());
+        }
+        let (target, dt_check) = {
+            let mut g = self.h.lock(py);
+            crate::with_scene!(&mut *g, s, D => {
+                s.reset_contact_stats();
+                ((nSteps >= 0).then(|| s.iter + nSteps as u64), (s.dt, stability_time_step(s)))
+            })
+        };
+        if let (dt, Some((crit, id))) = dt_check {
+            if dt > crit {
+                let msg = format!(
+                    "O.dt = {dt:.3e} s is above the stability estimate {crit:.3e} s = sqrt(m/k) of body #{id} (its \
+                     mass against the stiffest contact stiffness of the materials): the run may blow up"
+                );
+                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+            }
+        }
+        for e in self.h.py_engines.lock().unwrap().iter() {
+            e.bind(py).cast::<PyEngine>()?.borrow().sync_functors(py)?;
+        }
+        self.h.stop.store(false, Ordering::SeqCst);
+        self.h.run_target.store(target.unwrap_or(u64::MAX), Ordering::SeqCst);
+        self.h.running.store(true, Ordering::SeqCst);
+        if wait {
+            use std::io::IsTerminal;
+            let progress = !quiet && std::io::stderr().is_terminal();
+            let h = self.h.clone();
+            let escaped_before = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies().len()) };
+            py.detach(move || drive(&h, target, true, progress))?;
+            let escaped = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies()) };
+            if escaped.len() > escaped_before {
+                let ids: Vec<String> = escaped.iter().take(10).map(|i| format!("#{i}")).collect();
+                let msg = format!(
+                    "{} dynamic bod{} went through a one-sided wall and left the box ({}{}): a time step too \
+                     large for the contact stiffness, or a wall on the wrong side?",
+                    escaped.len(),
+                    if escaped.len() == 1 { "y" } else { "ies" },
+                    ids.join(", "),
+                    if escaped.len() > 10 { ", ..." } else { "" }
+                );
+                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+            }
+            return Ok(());
+        }
+        let h = self.h.clone();
+        let t = std::thread::spawn(move || {
+            let r = drive(&h, target, false, false);
+            if let Err(e) = r {
+                Python::attach(|py| {
+                    e.clone_ref(py).print(py);
+                });
+                *h.error.lock().unwrap() = Some(e);
+            }
+        });
+        *self.h.thread.lock().unwrap() = Some(t);
+        Ok(())
+    }
+
+    fn wait_impl(&self, py: Python<'_>) -> PyResult<()> {
+        if IN_DRIVE.with(|f| f.get()) {
+            return Err(PyRuntimeError::new_err("O.wait() cannot be called from inside the running simulation (e.g. from a PyRunner); use O.pause() to stop it"));
+        }
+        let t = self.h.thread.lock().unwrap().take();
+        if let Some(t) = t {
+            // Wait in short slices so that Ctrl-C (SIGINT) reaches Python: it stops the run at the
+            // end of the current step and raises KeyboardInterrupt here.
+            while !t.is_finished() {
+                py.detach(|| std::thread::sleep(std::time::Duration::from_millis(20)));
+                if let Err(e) = py.check_signals() {
+                    self.h.stop.store(true, Ordering::SeqCst);
+                    py.detach(|| {
+                        let _ = t.join();
+                    });
+                    self.h.stop.store(false, Ordering::SeqCst);
+                    return Err(e);
+                }
+            }
+            let _ = t.join();
+        }
+        if let Some(e) = self.h.error.lock().unwrap().take() {
+            return Err(e);
+        }
+        Ok(())
+    }
+}
+
+#[pymethods]
+impl Omega {
+    /// Run `nSteps` steps (-1: until `O.pause()` or `stopAtIter`). `wait=True` returns when
+    /// done; otherwise the run goes on in the background (`O.wait()`, `O.pause()`). With
+    /// `wait=True` on a terminal a progress bar (steps/s, ETA) is drawn on stderr for runs longer
+    /// than a second; `quiet=True` (or stderr not a terminal) turns it off.
+    #[pyo3(signature = (nSteps = None, wait = None, quiet = None))]
+    #[allow(non_snake_case)]
+    fn run(
+        &self,
+        py: Python<'_>,
+        nSteps: Option<&Bound<'_, PyAny>>,
+        wait: Option<&Bound<'_, PyAny>>,
+        quiet: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        use super::values::{arg_bool, arg_int};
+        let nSteps = nSteps.map(|v| arg_int(v, "nSteps", i64::MIN, i64::MAX)).transpose()?.unwrap_or(-1);
+        let wait = wait.map(|v| arg_bool(v, "wait")).transpose()?.unwrap_or(false);
+        let quiet = quiet.map(|v| arg_bool(v, "quiet")).transpose()?.unwrap_or(false);
+        self.run_impl(py, nSteps, wait, quiet)
+    }
+    /// Run one step.
+    fn step(&self, py: Python<'_>) -> PyResult<()> {
+        self.run_impl(py, 1, true, true)
+    }
+    /// Wait for a background run to finish (re-raises its error, if any).
+    fn wait(&self, py: Python<'_>) -> PyResult<()> {
+        self.wait_impl(py)
+    }
+    /// Stop a background run at the end of the current step.
+    pub(crate) fn pause(&self, py: Python<'_>) -> PyResult<()> {
+        self.h.stop.store(true, Ordering::SeqCst);
+        if IN_DRIVE.with(|f| f.get()) {
+            // Called by a PyRunner: the loop stops at the end of this step.
+            return Ok(());
+        }
+        let r = self.wait_impl(py);
+        self.h.stop.store(false, Ordering::SeqCst);
+        r
+    }
+}
