@@ -51,6 +51,7 @@ pub mod bounding_volume;
 pub mod checkpoint;
 pub mod collider;
 pub mod contact;
+pub mod diagnostics;
 pub mod engine;
 pub mod error;
 pub mod interaction;

@@ -496,3 +496,55 @@ impl<D: Dim> Scene<D> {
         self.bodies.iter().filter(|b| b.shape.equivalent_radius().is_some())
     }
 }
+
+// ---------------------------------------------------------------- gravity, run diagnostics
+
+impl<D: Dim> Scene<D> {
+    /// The gravity of the first `NewtonIntegrator` of the engine list (`None` without one).
+    pub fn gravity(&self) -> Option<D::V> {
+        self.engines.iter().find_map(|e| match &e.engine {
+            Engine::Newton(n) => Some(D::V::from_slice(&n.gravity[..D::N])),
+            _ => None,
+        })
+    }
+
+    /// The critical time step estimate of the scene and the body that gives it: the smallest
+    /// [`crate::diagnostics::body_critical_time_step`] of the dynamic bodies with their own
+    /// material — `sqrt(m / Kn)` for a material with explicit stiffness, `r · sqrt(ρ / E)` (the
+    /// P-wave estimate, `r` the shape's radius or equivalent radius) for a Young's modulus
+    /// material. `None` when no body has an estimate. A time step is usually set to a fraction
+    /// of it (`dt = 0.5 · critical_time_step`).
+    pub fn critical_time_step(&self) -> Option<(Real, usize)> {
+        self.smallest_per_body(crate::diagnostics::body_critical_time_step)
+    }
+
+    /// A warning when the time step is above the stability bound `sqrt(m / k)` of a body (its
+    /// mass on a spring of its material's contact stiffness): the critical time step estimate
+    /// of [`Scene::critical_time_step`] expressed with the body's mass, see
+    /// [`crate::diagnostics::body_stability_bound`] (`sqrt(4π/3) ≈ 2.05` times the estimate
+    /// for a sphere of a Young's modulus material, the estimate itself for a `Kn` material).
+    pub fn time_step_warning(&self) -> Option<crate::diagnostics::TimeStepWarning> {
+        let (bound, body) = self.smallest_per_body(crate::diagnostics::body_stability_bound)?;
+        (self.dt > bound).then_some(crate::diagnostics::TimeStepWarning { dt: self.dt, bound, body })
+    }
+
+    /// The smallest `f(body, its material)` over the bodies, and that body's id (the first one
+    /// on a tie).
+    fn smallest_per_body(&self, f: impl Fn(&Body<D>, &Material) -> Option<Real>) -> Option<(Real, usize)> {
+        let mut best: Option<(Real, usize)> = None;
+        for b in &self.bodies {
+            let Some(t) = self.materials.get(b.material).and_then(|m| f(b, m)) else { continue };
+            if best.is_none_or(|x| t < x.0) {
+                best = Some((t, b.id));
+            }
+        }
+        best
+    }
+
+    /// A warning when more bodies have gone through a one-sided wall ([`Scene::escaped_bodies`])
+    /// than the `before` that had before a run.
+    pub fn escaped_warning(&self, before: usize) -> Option<crate::diagnostics::EscapedBodies> {
+        let ids = self.escaped_bodies();
+        (ids.len() > before).then_some(crate::diagnostics::EscapedBodies { ids })
+    }
+}

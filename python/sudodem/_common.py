@@ -39,24 +39,14 @@ def randomColor():
 
 
 def PWaveTimeStep(O):
-    """Critical time step estimate min(r·sqrt(ρ/E)) over ball-shaped bodies whose material has a
-    Young's modulus (FrictMat-like); for stiffness-based materials (Kn) uses sqrt(m/Kn)."""
-    best = float("inf")
-    for b in O.bodies:
-        if not b.dynamic:
-            continue
-        r = getattr(b.shape, "radius", None)
-        m = b.material
-        if r is None or m is None:
-            continue
-        try:
-            kn = m.Kn
-            if kn > 0:
-                best = min(best, (b.state.mass / kn) ** 0.5)
-        except AttributeError:
-            if m.young > 0:
-                best = min(best, r * (m.density / m.young) ** 0.5)
-    return best
+    """Critical time step estimate of the scene (the crate's ``Scene::critical_time_step``): the
+    smallest over the dynamic bodies, each with its own material, of r·sqrt(ρ/E) for a material
+    given by Young's modulus (FrictMat; r the radius of a sphere or disk, the equivalent radius
+    of the other shapes) and sqrt(m/Kn) for a material with explicit stiffness Kn; inf when no
+    body has an estimate. ``O.dt = 0.5 * PWaveTimeStep()`` is the usual setting."""
+    from . import _core
+    r = _core._critical_time_step(O.dim)
+    return float("inf") if r is None else r[0]
 
 
 def setContactFriction(O, angleRad):

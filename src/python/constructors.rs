@@ -7,7 +7,6 @@ use super::material::PyMaterial;
 use super::omega::global;
 use super::values::{extract_arr, finite, type_name};
 use crate::math::{Dim, Linear, D2, D3};
-use crate::scene::Scene;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -117,22 +116,23 @@ pub fn _wall(
     Ok(PyBody { inner: std::sync::Mutex::new(inner) })
 }
 
-fn gravity_of<D: Dim>(s: &Scene<D>) -> <D as Dim>::V {
-    for e in &s.engines {
-        if let crate::engine::Engine::Newton(n) = &e.engine {
-            return <D as Dim>::V::from_slice(&n.gravity[..D::N]);
-        }
-    }
-    <D as Dim>::V::zero()
-}
-
 /// Unbalanced force of the scene of dimension `dim` (see `Scene::unbalanced_force`).
 #[pyfunction]
 #[pyo3(signature = (dim = 3))]
 pub fn _unbalanced_force(py: Python<'_>, dim: usize) -> f64 {
     let h = global(dim);
     let mut g = h.lock(py);
-    crate::with_scene!(&mut *g, s, D => { let gv = gravity_of(s); s.unbalanced_force(&gv) })
+    crate::with_scene!(&mut *g, s, D => { let gv = s.gravity().unwrap_or(<D as Dim>::V::zero()); s.unbalanced_force(&gv) })
+}
+
+/// Critical time step estimate of the scene of dimension `dim` and the body that gives it, or
+/// None (see `Scene::critical_time_step`; `utils.PWaveTimeStep()` returns its value).
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _critical_time_step(py: Python<'_>, dim: usize) -> Option<(f64, usize)> {
+    let h = global(dim);
+    let g = h.lock(py);
+    crate::with_scene!(&*g, s, D => s.critical_time_step())
 }
 
 /// Kinetic energy of the scene of dimension `dim`.

@@ -105,6 +105,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(constructors::_wall, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_unbalanced_force, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_kinetic_energy, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_critical_time_step, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_superquadric, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_contact, m)?)?;

@@ -4,8 +4,7 @@
 use super::engines::{PyEngine, PyPyRunner};
 use super::handle::{sim_err, SceneHandle};
 use super::omega::Omega;
-use crate::math::Dim;
-use crate::scene::{Scene, Yield};
+use crate::scene::Yield;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::Ordering;
@@ -122,31 +121,10 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: 
     }
 }
 
-/// Stability estimate of the explicit integration: `sqrt(m / k)` for the lightest dynamic body and
-/// the stiffest contact stiffness any material gives (`Kn` of stiffness materials, `young · r` of
-/// `FrictMat` for that body's radius); the leapfrog of a spring–mass pair is stable for
-/// `ω dt < 2` with `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`. `None` without bodies or stiffness.
-fn stability_time_step<D: Dim>(s: &Scene<D>) -> Option<(f64, usize)> {
-    use crate::shape::ShapeGeometry;
-    let mut best: Option<(f64, usize)> = None;
-    for b in s.bodies.iter().filter(|b| b.dynamic && b.state.mass > 0.0) {
-        let r = b.shape.equivalent_radius().unwrap_or(0.0);
-        let k = s
-            .materials
-            .iter()
-            .map(|m| match m.stiffness() {
-                Some((kn, _)) => kn,
-                None => m.frict().young * r,
-            })
-            .fold(0.0, f64::max);
-        if k > 0.0 {
-            let t = (b.state.mass / k).sqrt();
-            if best.is_none_or(|x| t < x.0) {
-                best = Some((t, b.id));
-            }
-        }
-    }
-    best
+/// A warning through `logging.getLogger("sudodem")`.
+fn warn(py: Python<'_>, msg: &str) -> PyResult<()> {
+    py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+    Ok(())
 }
 
 impl Omega {
@@ -166,21 +144,16 @@ impl Omega {
             }
             return Ok(());
         }
-        let (target, dt_check) = {
+        let (target, dt_warning) = {
             let mut g = self.h.lock(py);
             crate::with_scene!(&mut *g, s, D => {
                 s.reset_contact_stats();
-                ((nSteps >= 0).then(|| s.iter + nSteps as u64), (s.dt, stability_time_step(s)))
+                ((nSteps >= 0).then(|| s.iter + nSteps as u64), s.time_step_warning())
             })
         };
-        if let (dt, Some((crit, id))) = dt_check {
-            if dt > crit {
-                let msg = format!(
-                    "O.dt = {dt:.3e} s is above the stability estimate {crit:.3e} s = sqrt(m/k) of body #{id} (its \
-                     mass against the stiffest contact stiffness of the materials): the run may blow up"
-                );
-                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
-            }
+        if let Some(w) = dt_warning {
+            // The crate's message starts with "dt = ...": SudoDEM's name of it is O.dt.
+            warn(py, &format!("O.{w}"))?;
         }
         for e in self.h.py_engines.lock().unwrap().iter() {
             e.bind(py).cast::<PyEngine>()?.borrow().sync_functors(py)?;
@@ -194,18 +167,9 @@ impl Omega {
             let h = self.h.clone();
             let escaped_before = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies().len()) };
             py.detach(move || drive(&h, target, true, progress))?;
-            let escaped = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_bodies()) };
-            if escaped.len() > escaped_before {
-                let ids: Vec<String> = escaped.iter().take(10).map(|i| format!("#{i}")).collect();
-                let msg = format!(
-                    "{} dynamic bod{} went through a one-sided wall and left the box ({}{}): a time step too \
-                     large for the contact stiffness, or a wall on the wrong side?",
-                    escaped.len(),
-                    if escaped.len() == 1 { "y" } else { "ies" },
-                    ids.join(", "),
-                    if escaped.len() > 10 { ", ..." } else { "" }
-                );
-                py.import("logging")?.call_method1("getLogger", ("sudodem",))?.call_method1("warning", (msg,))?;
+            let escaped = { crate::with_scene!(&*self.h.lock(py), s, D => s.escaped_warning(escaped_before)) };
+            if let Some(w) = escaped {
+                warn(py, &w.to_string())?;
             }
             return Ok(());
         }
