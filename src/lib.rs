@@ -59,6 +59,7 @@ pub mod law;
 pub mod material;
 pub mod math;
 pub mod parallel;
+pub mod progress;
 pub mod scene;
 pub mod shape;
 pub mod utils;

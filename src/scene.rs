@@ -497,7 +497,7 @@ impl<D: Dim> Scene<D> {
     }
 }
 
-// ---------------------------------------------------------------- gravity, run diagnostics
+// ---------------------------------------------------------------- gravity, run diagnostics, progress
 
 impl<D: Dim> Scene<D> {
     /// The gravity of the first `NewtonIntegrator` of the engine list (`None` without one).
@@ -546,5 +546,30 @@ impl<D: Dim> Scene<D> {
     pub fn escaped_warning(&self, before: usize) -> Option<crate::diagnostics::EscapedBodies> {
         let ids = self.escaped_bodies();
         (ids.len() > before).then_some(crate::diagnostics::EscapedBodies { ids })
+    }
+
+    /// Run `n` steps as [`Scene::run`] does, calling `on_progress` with the progress of the run
+    /// when a display of it should be redrawn (see [`crate::progress::Progress`]: not before the
+    /// run has lasted a second, then at most every 0.25 s, and once at the end if it was shown).
+    pub fn run_with_progress(
+        &mut self,
+        n: u64,
+        mut on_progress: impl FnMut(&crate::progress::ProgressReport),
+    ) -> Result<(), SimError> {
+        let target = self.iter + n;
+        let stop = AtomicBool::new(false);
+        let mut progress = crate::progress::Progress::new(self.iter, target);
+        loop {
+            let y = self.advance(Some(target), &stop, Some(Duration::from_millis(20)))?;
+            let done = y == Yield::Done;
+            if matches!(y, Yield::Done | Yield::Slice) {
+                if let Some(r) = progress.update(self.iter, done) {
+                    on_progress(&r);
+                }
+            }
+            if done {
+                return Ok(());
+            }
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! The run diagnostics of the crate: the critical time step estimate (closed forms for a sphere,
 //! a disk, a stiffness material and a superellipsoid's equivalent radius), the time step warning
-//! built on it, the gravity lookup and the escaped-body warning.
+//! built on it, the gravity lookup, the escaped-body warning, and a run with progress reports.
 
 use std::f64::consts::PI;
 
@@ -175,4 +175,20 @@ fn escaped_warning_counts_new_escapes() {
     let msg = s.escaped_warning(1).unwrap().to_string();
     assert!(msg.starts_with("12 dynamic bodies") && msg.contains("#1, #2") && msg.contains(", ..."), "{msg}");
     assert!(!msg.contains("#11"), "{msg}");
+}
+
+#[test]
+fn run_with_progress_runs_n_steps_and_stays_quiet_when_short() {
+    let mut s = Scene::<D3>::new();
+    let m = s.add_material(frict(1e7, 1000.0)).unwrap();
+    s.add_body(utils::sphere(&s, [0.0, 0.0, 1.0], 0.01, m).unwrap()).unwrap();
+    s.add_engine(Engine::ForceResetter);
+    s.add_engine(Engine::Newton(NewtonIntegrator::new(0.0, [0.0, 0.0, -9.81])));
+    s.dt = 1e-4;
+    let mut reports = vec![];
+    s.run_with_progress(50, |r| reports.push(*r)).unwrap();
+    assert_eq!(s.iter, 50);
+    assert!(reports.is_empty(), "a run far shorter than a second shows no progress");
+    s.run_with_progress(7, |_| {}).unwrap();
+    assert_eq!(s.iter, 57);
 }

@@ -4,6 +4,7 @@
 use super::engines::{PyEngine, PyPyRunner};
 use super::handle::{sim_err, SceneHandle};
 use super::omega::Omega;
+use crate::progress::{Progress, ProgressReport};
 use crate::scene::Yield;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -31,48 +32,27 @@ pub(crate) fn in_drive() -> bool {
     IN_DRIVE.with(|f| f.get())
 }
 
-/// A progress bar on stderr for `O.run(n, wait=True)` on a terminal: steps done, steps/s, ETA.
-struct Progress {
-    start_iter: u64,
-    target: u64,
-    t0: std::time::Instant,
-    last: std::time::Instant,
-    shown: bool,
-}
-
-impl Progress {
-    fn new(start_iter: u64, target: u64) -> Self {
-        let now = std::time::Instant::now();
-        Progress { start_iter, target, t0: now, last: now, shown: false }
+/// Draw the progress bar of `O.run(n, wait=True)` on stderr (a terminal): steps done, steps/s,
+/// ETA; the numbers and when to redraw come from the crate's [`Progress`].
+fn draw_progress(r: &ProgressReport) {
+    use std::io::Write;
+    let w = 30usize;
+    let filled = ((r.fraction * w as f64) as usize).min(w);
+    let bar: String = "#".repeat(filled) + &".".repeat(w - filled);
+    let mut e = std::io::stderr();
+    let _ = write!(
+        e,
+        "\r[{bar}] {:5.1}% {}/{} steps, {:.0} steps/s, ETA {:.0} s ",
+        100.0 * r.fraction,
+        r.done,
+        r.total,
+        r.steps_per_second,
+        r.eta
+    );
+    if r.finished {
+        let _ = writeln!(e);
     }
-    /// Redraw at most every 0.25 s, and only once the run has lasted 1 s (short runs stay quiet).
-    fn update(&mut self, iter: u64, done: bool) {
-        use std::io::Write;
-        let now = std::time::Instant::now();
-        let el = now.duration_since(self.t0).as_secs_f64();
-        if !done && (el < 1.0 || now.duration_since(self.last).as_secs_f64() < 0.25) {
-            return;
-        }
-        if done && !self.shown {
-            return;
-        }
-        self.last = now;
-        self.shown = true;
-        let total = (self.target - self.start_iter).max(1);
-        let n = iter.saturating_sub(self.start_iter).min(total);
-        let frac = n as f64 / total as f64;
-        let rate = n as f64 / el.max(1e-9);
-        let eta = if rate > 0.0 { (total - n) as f64 / rate } else { f64::INFINITY };
-        let w = 30usize;
-        let filled = ((frac * w as f64) as usize).min(w);
-        let bar: String = "#".repeat(filled) + &".".repeat(w - filled);
-        let mut e = std::io::stderr();
-        let _ = write!(e, "\r[{bar}] {:5.1}% {n}/{total} steps, {rate:.0} steps/s, ETA {eta:.0} s ", 100.0 * frac);
-        if done {
-            let _ = writeln!(e);
-        }
-        let _ = e.flush();
-    }
+    let _ = e.flush();
 }
 
 fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: bool) -> PyResult<()> {
@@ -92,14 +72,14 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: 
         };
         match r.map_err(sim_err)? {
             Yield::Done => {
-                if let Some(b) = bar.as_mut() {
-                    b.update(iter, true);
+                if let Some(r) = bar.as_mut().and_then(|b| b.update(iter, true)) {
+                    draw_progress(&r);
                 }
                 return Ok(());
             }
             Yield::Slice => {
-                if let Some(b) = bar.as_mut() {
-                    b.update(iter, false);
+                if let Some(r) = bar.as_mut().and_then(|b| b.update(iter, false)) {
+                    draw_progress(&r);
                 }
                 if foreground {
                     Python::attach(|py| py.check_signals())?;
