@@ -21,6 +21,7 @@ pub(crate) fn mat_density(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<f64>
 /// A sphere body (not yet in the scene): `_sphere(center, radius, material, ...)`.
 #[pyfunction]
 #[pyo3(signature = (center, radius, material, dynamic = None, fixed = false, mask = 1, color = None))]
+#[allow(clippy::too_many_arguments)]
 pub fn _sphere(
     py: Python<'_>,
     center: &Bound<'_, PyAny>,

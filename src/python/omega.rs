@@ -34,9 +34,12 @@ pub struct Omega {
     pub h: Arc<SceneHandle>,
 }
 
+/// Checkpoint bytes by dimension and mark.
+type TmpStore = std::sync::Mutex<std::collections::HashMap<(usize, String), Vec<u8>>>;
+
 /// Scenes saved in memory by `O.saveTmp`, by dimension and mark.
-pub(crate) fn tmp_store() -> &'static std::sync::Mutex<std::collections::HashMap<(usize, String), Vec<u8>>> {
-    static STORE: OnceLock<std::sync::Mutex<std::collections::HashMap<(usize, String), Vec<u8>>>> = OnceLock::new();
+pub(crate) fn tmp_store() -> &'static TmpStore {
+    static STORE: OnceLock<TmpStore> = OnceLock::new();
     STORE.get_or_init(Default::default)
 }
 
