@@ -55,9 +55,9 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// No report before the run has lasted this long [s].
+    /// No report before the run has lasted this many seconds.
     pub const FIRST_REDRAW: f64 = 1.0;
-    /// At most one report per this many seconds [s].
+    /// At most one report per this many seconds.
     pub const REDRAW_INTERVAL: f64 = 0.25;
 
     /// The progress of a run from iteration `start_iter` to `target`; its clock starts now.
