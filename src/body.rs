@@ -1,8 +1,32 @@
 //! Bodies and their dynamic state.
 
 use crate::error::SimError;
-use crate::math::{Dim, Linear, Real};
 use serde::{Deserialize, Serialize};
+
+/// Identifier of a body: its index in the scene's body list (ids are never reused; erased bodies
+/// keep theirs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct BodyId(pub usize);
+
+impl BodyId {
+    /// The index in the scene's body list.
+    pub fn index(self) -> usize {
+        self.0
+    }
+}
+
+impl From<BodyId> for usize {
+    fn from(id: BodyId) -> usize {
+        id.0
+    }
+}
+
+impl std::fmt::Display for BodyId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "#{}", self.0)
+    }
+}
+use crate::math::{Dim, Linear, Real};
 
 /// Dynamic state of a body. `pos` is the mass centre; `ori` rotates the principal frame of
 /// inertia to the world frame; `inertia` holds the principal moments.

@@ -41,13 +41,14 @@
 //! s.add_engine(Engine::Newton(NewtonIntegrator::new(0.3, [0.0, 0.0, -9.81])));
 //! s.dt = 1e-5;
 //! s.run(40_000).unwrap();
-//! let st = &s.bodies[id].state;
+//! let st = &s.body(id).unwrap().state;
 //! let sag = st.mass * 9.81 / 1e4; // the static overlap m g / kn
 //! assert!((st.pos.z - (0.01 - sag)).abs() < 1e-6, "z = {}", st.pos.z);
 //! ```
 
 pub mod body;
 pub mod bounding_volume;
+pub mod build;
 pub mod checkpoint;
 pub mod collider;
 pub mod contact;
@@ -70,7 +71,7 @@ pub mod python;
 
 /// The names most programs need.
 pub mod prelude {
-    pub use crate::body::{Body, State};
+    pub use crate::body::{Body, BodyId, State};
     pub use crate::contact::Algorithm;
     pub use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
     pub use crate::error::SimError;

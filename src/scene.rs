@@ -1,6 +1,6 @@
 //! The scene: bodies, interactions, materials, engines, forces, time.
 
-use crate::body::Body;
+use crate::body::{Body, BodyId};
 use crate::engine::{Engine, EngineSlot};
 use crate::error::SimError;
 use crate::interaction::Interactions;
@@ -216,18 +216,30 @@ impl<D: Dim> Scene<D> {
     }
 
     /// Add a body; returns its id.
-    pub fn add_body(&mut self, mut b: Body<D>) -> Result<usize, SimError> {
+    pub fn add_body(&mut self, mut b: Body<D>) -> Result<BodyId, SimError> {
         self.validate_body(&b)?;
         b.id = self.bodies.len();
         self.bodies.push(b);
         self.forces.resize(self.bodies.len());
         self.bodies_version += 1;
-        Ok(self.bodies.len() - 1)
+        Ok(BodyId(self.bodies.len() - 1))
+    }
+
+    /// The body of an id (`None` for an id never given).
+    pub fn body(&self, id: BodyId) -> Option<&Body<D>> {
+        self.bodies.get(id.0)
+    }
+
+    /// The body of an id, mutable. Changing its shape, mask or `bounded` flag needs
+    /// [`Scene::bodies_changed`] afterwards.
+    pub fn body_mut(&mut self, id: BodyId) -> Option<&mut Body<D>> {
+        self.bodies.get_mut(id.0)
     }
 
     /// Erase body `id`: it keeps its id (ids are never reused) but leaves every interaction
     /// and takes no further part in the simulation.
-    pub fn erase_body(&mut self, id: usize) -> Result<(), SimError> {
+    pub fn erase_body(&mut self, id: BodyId) -> Result<(), SimError> {
+        let id = id.0;
         let Some(b) = self.bodies.get_mut(id) else {
             return Err(SimError::range("id", id, &format!("must be a body id (0..{})", self.bodies.len())));
         };
@@ -435,14 +447,7 @@ impl<D: Dim> Scene<D> {
     /// tracking started ([`EnergyTracker`]: `plastDissip`, `viscDamp`, `nonviscDamp`). With every
     /// dissipation tracked their sum stays constant (up to the time integration's error).
     pub fn energies(&self) -> Vec<(&'static str, Real)> {
-        let g = self
-            .engines
-            .iter()
-            .find_map(|e| match &e.engine {
-                crate::engine::Engine::Newton(n) => Some(D::V::from_slice(&n.gravity[..D::N])),
-                _ => None,
-            })
-            .unwrap_or(D::V::zero());
+        let g = self.gravity().unwrap_or(D::V::zero());
         let (mut kt, mut kr, mut ep) = (0.0, 0.0, 0.0);
         for b in self.bodies.iter().filter(|b| b.dynamic) {
             kt += 0.5 * b.state.mass * b.state.vel.norm2();

@@ -109,7 +109,7 @@ fn walls_fixed_bodies_and_empty_scenes_have_no_estimate() {
     let soft = s.add_material(frict(0.0, 1000.0)).unwrap();
     s.add_body(utils::sphere(&s, [1.0, 0.0, 0.0], 0.01, soft).unwrap()).unwrap();
     assert_eq!(s.critical_time_step(), None);
-    let b = s.add_body(utils::sphere(&s, [2.0, 0.0, 0.0], 0.01, m).unwrap()).unwrap();
+    let b = s.add_body(utils::sphere(&s, [2.0, 0.0, 0.0], 0.01, m).unwrap()).unwrap().index();
     assert_eq!(s.critical_time_step().map(|x| x.1), Some(b));
 }
 
@@ -169,7 +169,7 @@ fn escaped_warning_counts_new_escapes() {
     assert!(w.to_string().starts_with("1 dynamic body went through a one-sided wall"), "{w}");
     assert_eq!(s.escaped_warning(1), None);
     for k in 0..11 {
-        let b = s.add_body(utils::sphere(&s, [k as Real, 0.0, -1.0], 0.01, m).unwrap()).unwrap();
+        let b = s.add_body(utils::sphere(&s, [k as Real, 0.0, -1.0], 0.01, m).unwrap()).unwrap().index();
         assert_eq!(b, k + 2);
     }
     let msg = s.escaped_warning(1).unwrap().to_string();

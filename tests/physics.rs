@@ -196,7 +196,7 @@ fn wall_impact(beta: Real) -> Impact {
     let mut b = sudodem::utils::sphere(&s, [0.0, 0.0, r + gap], r, mat).unwrap();
     b.state.vel = Vec3::new(0.0, 0.0, -v0);
     let m = b.state.mass;
-    let id = s.add_body(b).unwrap();
+    let id = s.add_body(b).unwrap().index();
     add_engines(&mut s, vec![GeomFunctor::WallSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let kn = young * r;
     let omega0 = (kn / m).sqrt();
@@ -221,8 +221,8 @@ fn pair_impact(beta: Real) -> Impact {
     let (m1, m2) = (b1.state.mass, b2.state.mass);
     b1.state.vel = Vec3::new(v0 * m2 / (m1 + m2), 0.0, 0.0);
     b2.state.vel = Vec3::new(-v0 * m1 / (m1 + m2), 0.0, 0.0);
-    let i1 = s.add_body(b1).unwrap();
-    let i2 = s.add_body(b2).unwrap();
+    let i1 = s.add_body(b1).unwrap().index();
+    let i2 = s.add_body(b2).unwrap().index();
     add_engines(&mut s, vec![GeomFunctor::SphereSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let kn = 2.0 * young * r1 * young * r2 / (young * r1 + young * r2);
     let m_eff = m1 * m2 / (m1 + m2);
@@ -313,7 +313,7 @@ fn sliding_to_rolling() {
     // Start at the static overlap m g / kn, so that the normal force stays m g.
     b.state.pos.z = r - m * G / kn;
     b.state.vel = Vec3::new(v0, 0.0, 0.0);
-    let id = s.add_body(b).unwrap();
+    let id = s.add_body(b).unwrap().index();
     add_engines(
         &mut s,
         vec![GeomFunctor::WallSphere],
@@ -518,7 +518,7 @@ fn torque_free_asymmetric_body() {
     b.state.inertia = inertia;
     let w0 = Vec3::new(1.0, 0.1, 0.5);
     b.state.ang_vel = w0;
-    let id = s.add_body(b).unwrap();
+    let id = s.add_body(b).unwrap().index();
     add_engines(&mut s, vec![GeomFunctor::SphereSphere], PhysFunctor::Frict, LawFunctor::CundallStrack, 0.0, [0.0; 3]);
     let dt = 1e-4; // dt |ω| ≈ 1.1e-4
     s.dt = dt;
@@ -595,7 +595,7 @@ fn rolling_run(beta: Real, xi: Real, rolling: bool, v0: Real, t_end: Real) -> Ro
     b.state.pos.z = r - m * G / kn;
     b.state.vel = Vec3::new(v0, 0.0, 0.0);
     b.state.ang_vel = Vec3::new(0.0, v0 / r, 0.0);
-    let id = s.add_body(b).unwrap();
+    let id = s.add_body(b).unwrap().index();
     add_engines(
         &mut s,
         vec![GeomFunctor::WallSphere],

@@ -115,10 +115,11 @@ fn twisting_resistance_sphere_sphere_elastic_cap_and_unloading() {
     let m1 = s.add_material(rolfrict(1e5, 4e4, 0.5, 1.0, 0.8, -1.0, 0.3)).unwrap();
     let m2 = s.add_material(rolfrict(2e5, 6e4, 0.5, 1.0, 1.2, -1.0, 0.5)).unwrap();
     let (w1, w2) = (-0.4, 0.6); // relative spin ω = 1 rad/s about +x (the normal 1 → 2)
-    let i1 = s.add_body(blocked_sphere(&s, [0.0; 3], r1, m1, Vec3::zeros(), Vec3::new(w1, 0.0, 0.0))).unwrap();
+    let i1 = s.add_body(blocked_sphere(&s, [0.0; 3], r1, m1, Vec3::zeros(), Vec3::new(w1, 0.0, 0.0))).unwrap().index();
     let i2 = s
         .add_body(blocked_sphere(&s, [r1 + r2 - delta, 0.0, 0.0], r2, m2, Vec3::zeros(), Vec3::new(w2, 0.0, 0.0)))
-        .unwrap();
+        .unwrap()
+        .index();
     add_engines(&mut s, PhysFunctor::RolFrict, ROLLING, [0.0; 3]);
     let dt = 1e-5;
     s.dt = dt;
@@ -185,8 +186,10 @@ fn twisting_resistance_sphere_on_wall_default_cap() {
     let ms = s.add_material(rolfrict(1e5, 5e4, mu.atan(), 1.0, 0.9, -1.0, -1.0)).unwrap();
     s.add_body(sudodem::utils::wall3(0.0, 2, 1, mw).unwrap()).unwrap();
     let w = -2.0;
-    let id =
-        s.add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, Vec3::zeros(), Vec3::new(0.0, 0.0, w))).unwrap();
+    let id = s
+        .add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, Vec3::zeros(), Vec3::new(0.0, 0.0, w)))
+        .unwrap()
+        .index();
     add_engines(&mut s, PhysFunctor::RolFrict, ROLLING, [0.0, 0.0, -9.81]);
     let dt = 1e-5;
     s.dt = dt;
@@ -230,8 +233,8 @@ fn rolling_stiffness_sphere_sphere_elastic_and_cap() {
     let m2 = s.add_material(rolfrict(2e5, 3e4, 0.0, 0.7, 1.0, 0.8, -1.0)).unwrap();
     let w1 = Vec3::new(-0.2, -0.2, 0.3);
     let w2 = w1 + Vec3::new(0.5, 0.6, 0.8);
-    let i1 = s.add_body(blocked_sphere(&s, [0.0; 3], r1, m1, Vec3::zeros(), w1)).unwrap();
-    let i2 = s.add_body(blocked_sphere(&s, [r1 + r2 - delta, 0.0, 0.0], r2, m2, Vec3::zeros(), w2)).unwrap();
+    let i1 = s.add_body(blocked_sphere(&s, [0.0; 3], r1, m1, Vec3::zeros(), w1)).unwrap().index();
+    let i2 = s.add_body(blocked_sphere(&s, [r1 + r2 - delta, 0.0, 0.0], r2, m2, Vec3::zeros(), w2)).unwrap().index();
     add_engines(&mut s, PhysFunctor::RolFrict, ROLLING, [0.0; 3]);
     let dt = 1e-5;
     s.dt = dt;
@@ -291,7 +294,7 @@ fn sticking_tangential_spring_then_coulomb_sliding() {
     let ms = s.add_material(frict(es, nus, phis, 0.0, 0.0, 2500.0)).unwrap();
     s.add_body(sudodem::utils::wall3(0.0, 2, 1, mw).unwrap()).unwrap();
     let v = Vec3::new(0.008, -0.006, 0.0); // |v| = 0.01 m/s
-    let id = s.add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, v, Vec3::zeros())).unwrap();
+    let id = s.add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, v, Vec3::zeros())).unwrap().index();
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0, 0.0, -9.81]);
     let dt = 1e-5;
     s.dt = dt;
@@ -341,7 +344,7 @@ fn tangential_viscous_force_larger_betas_only_while_sticking() {
     let ms = s.add_material(frict(1e7, 0.3, 0.5, 0.0, 0.1, 2500.0)).unwrap();
     s.add_body(sudodem::utils::wall3(0.0, 2, 1, mw).unwrap()).unwrap();
     let v = Vec3::new(0.01, 0.0, 0.0);
-    let id = s.add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, v, Vec3::zeros())).unwrap();
+    let id = s.add_body(blocked_sphere(&s, [0.0, 0.0, r - delta], r, ms, v, Vec3::zeros())).unwrap().index();
     let m = s.bodies[id].state.mass;
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0; 3]);
     let dt = 1e-5;
@@ -376,7 +379,7 @@ fn mask_pair(ma: i32, mb: i32) -> (usize, usize, Vec3, Vec3) {
     a.mask = ma;
     b.mask = mb;
     s.add_body(a).unwrap();
-    let ib = s.add_body(b).unwrap();
+    let ib = s.add_body(b).unwrap().index();
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0; 3]);
     s.dt = 1e-6;
     s.step().unwrap();
@@ -419,7 +422,7 @@ fn mask_against_a_wall() {
         let mut w = sudodem::utils::wall3(0.0, 2, 1, mat).unwrap();
         w.mask = wall_mask;
         s.add_body(w).unwrap();
-        let id = s.add_body(sudodem::utils::sphere(&s, [0.0, 0.0, 1.2 * r], r, mat).unwrap()).unwrap();
+        let id = s.add_body(sudodem::utils::sphere(&s, [0.0, 0.0, 1.2 * r], r, mat).unwrap()).unwrap().index();
         s.add_engine(Engine::ForceResetter);
         s.add_engine(Engine::Collider(InsertionSortCollider::new(
             vec![BoundFunctor(ShapeKind::Sphere), BoundFunctor(ShapeKind::Wall)],
@@ -491,8 +494,8 @@ fn pair_restitution(b1: Real, b2: Real) -> Real {
     let (m1, m2) = (a.state.mass, b.state.mass);
     a.state.vel = Vec3::new(v0 * m2 / (m1 + m2), 0.0, 0.0);
     b.state.vel = Vec3::new(-v0 * m1 / (m1 + m2), 0.0, 0.0);
-    let ia = s.add_body(a).unwrap();
-    let ib = s.add_body(b).unwrap();
+    let ia = s.add_body(a).unwrap().index();
+    let ib = s.add_body(b).unwrap().index();
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0; 3]);
     let kn = harmonic(young * r1, young * r2);
     let omega0 = (kn * (m1 + m2) / (m1 * m2)).sqrt();
@@ -553,7 +556,7 @@ fn sphere_sphere_contact_point_in_a_scene_is_mid_overlap() {
     let c2 = c1 + n * (0.03 + 0.01 - 0.002); // r1 = 0.03, r2 = 0.01, depth 0.002
     let a = blocked_sphere(&s, [c1.x, c1.y, c1.z], 0.03, m, Vec3::zeros(), Vec3::zeros());
     let b = blocked_sphere(&s, [c2.x, c2.y, c2.z], 0.01, m, Vec3::zeros(), Vec3::zeros());
-    let (ia, ib) = (s.add_body(a).unwrap(), s.add_body(b).unwrap());
+    let (ia, ib) = (s.add_body(a).unwrap().index(), s.add_body(b).unwrap().index());
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0; 3]);
     s.dt = 1e-7;
     s.step().unwrap();
@@ -617,7 +620,7 @@ fn sticking_shear_force_turns_with_a_rigidly_spinning_pair() {
     let r = 0.01;
     let a = blocked_sphere(&s, [0.0, 0.0, 0.0], r, m, Vec3::zeros(), Vec3::zeros());
     let b = blocked_sphere(&s, [2.0 * r - 1e-4, 0.0, 0.0], r, m, Vec3::new(0.0, 1e-3, 0.0), Vec3::zeros());
-    let (ia, ib) = (s.add_body(a).unwrap(), s.add_body(b).unwrap());
+    let (ia, ib) = (s.add_body(a).unwrap().index(), s.add_body(b).unwrap().index());
     add_engines(&mut s, PhysFunctor::Frict, LawFunctor::CundallStrack, [0.0; 3]);
     s.dt = 1e-6;
     // Load the spring: 100 steps of tangential displacement along y (1e-7 m, sticking).

@@ -115,7 +115,7 @@ fn colliding_particles_conserve_momentum() {
     let se = Shape3::from(Superellipsoid::new(0.07, 0.05, 0.04, 0.4, 0.8).unwrap());
     let b = utils::superquadric(&s, se, Vec3::new(0.12, 0.02, -0.01), Quat::from_euler_angles(-0.5, 0.7, 0.2), m, 1.0)
         .unwrap();
-    let (ia, ib) = (s.add_body(a).unwrap(), s.add_body(b).unwrap());
+    let (ia, ib) = (s.add_body(a).unwrap().index(), s.add_body(b).unwrap().index());
     s.bodies[ia].state.vel = Vec3::new(1.0, 0.05, 0.0);
     s.bodies[ia].state.ang_vel = Vec3::new(0.0, 4.0, -6.0);
     s.bodies[ib].state.vel = Vec3::new(-1.0, 0.0, 0.03);
@@ -173,7 +173,7 @@ fn superellipsoid_at_rest_sinks_by_mg_over_kn() {
     s.add_body(utils::wall3(0.0, 2, 1, m).unwrap()).unwrap();
     let se = Shape3::from(Superellipsoid::new(0.05, 0.04, 0.03, 0.5, 0.5).unwrap());
     let b = utils::superquadric(&s, se, Vec3::new(0.0, 0.0, 0.031), Quat::identity(), m, 1.0).unwrap();
-    let id = s.add_body(b).unwrap();
+    let id = s.add_body(b).unwrap().index();
     engines(&mut s, 0.3, [0.0, 0.0, -g], Algorithm::Hybrid);
     s.dt = 2e-5;
     s.run(60_000).unwrap();

@@ -109,25 +109,26 @@ impl GeomFunctor {
             GeomFunctor::FacetPolySuperellipsoid => "Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom",
         }
     }
+    /// Every geometry functor (the iterative ones with the hybrid algorithm).
+    pub const ALL: [GeomFunctor; 14] = [
+        GeomFunctor::SphereSphere,
+        GeomFunctor::WallSphere,
+        GeomFunctor::DiskDisk,
+        GeomFunctor::WallDisk,
+        GeomFunctor::PolySuperellipsoid(Algorithm::Hybrid),
+        GeomFunctor::Superquadrics(Algorithm::Hybrid),
+        GeomFunctor::WallSuperquadrics,
+        GeomFunctor::WallPolySuperellipsoid,
+        GeomFunctor::GjkParticle,
+        GeomFunctor::WallGjkParticle,
+        GeomFunctor::FacetGjkParticle,
+        GeomFunctor::FacetSphere,
+        GeomFunctor::FacetSuperquadrics,
+        GeomFunctor::FacetPolySuperellipsoid,
+    ];
     /// The functor a pair of kinds needs (for error messages).
     pub fn for_kinds(a: ShapeKind, b: ShapeKind) -> Option<GeomFunctor> {
-        let all = [
-            GeomFunctor::SphereSphere,
-            GeomFunctor::WallSphere,
-            GeomFunctor::DiskDisk,
-            GeomFunctor::WallDisk,
-            GeomFunctor::PolySuperellipsoid(Algorithm::Hybrid),
-            GeomFunctor::Superquadrics(Algorithm::Hybrid),
-            GeomFunctor::WallSuperquadrics,
-            GeomFunctor::WallPolySuperellipsoid,
-            GeomFunctor::GjkParticle,
-            GeomFunctor::WallGjkParticle,
-            GeomFunctor::FacetGjkParticle,
-            GeomFunctor::FacetSphere,
-            GeomFunctor::FacetSuperquadrics,
-            GeomFunctor::FacetPolySuperellipsoid,
-        ];
-        all.into_iter().find(|g| g.handles(a, b))
+        Self::ALL.into_iter().find(|g| g.handles(a, b))
     }
 }
 

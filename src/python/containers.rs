@@ -110,12 +110,12 @@ impl BodyContainer {
                 (AnyScene::D3(s), BodyInner::Own3(b, _)) => {
                     let mut b = b.clone();
                     b.material = mid;
-                    s.add_body(b).map_err(sim_err)?
+                    s.add_body(b).map_err(sim_err)?.index()
                 }
                 (AnyScene::D2(s), BodyInner::Own2(b, _)) => {
                     let mut b = b.clone();
                     b.material = mid;
-                    s.add_body(b).map_err(sim_err)?
+                    s.add_body(b).map_err(sim_err)?.index()
                 }
                 _ => unreachable!(),
             }
@@ -225,7 +225,8 @@ impl BodyContainer {
         if id < 0 {
             return Err(PyValueError::new_err(format!("id = {id} is out of range: must be a body id >= 0")));
         }
-        crate::with_scene!(&mut *self.h.lock(py), s, D => s.erase_body(id as usize)).map_err(sim_err)
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.erase_body(crate::body::BodyId(id as usize)))
+            .map_err(sim_err)
     }
     fn __iter__(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let alive: Vec<usize> = crate::with_scene!(&mut *self.h.lock(py), s, D => s.bodies.iter().filter(|b| !b.erased).map(|b| b.id).collect());
