@@ -7,9 +7,10 @@ use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegr
 use crate::error::SimError;
 use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::MaterialKind;
-use crate::math::{Dim, Quat, Real, Vec2, Vec3, D2, D3};
+use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
 use crate::scene::Scene;
 use crate::shape::{Capsule, GjkParticle, PolySuperellipsoid, Shape3, ShapeKind, Superellipsoid};
+use crate::space::Space;
 use crate::utils;
 
 impl Scene<D3> {
@@ -98,7 +99,7 @@ impl Scene<D2> {
     }
 }
 
-impl<D: Dim> Scene<D> {
+impl<D: Space> Scene<D> {
     /// Replace the engine list by the standard one: `ForceResetter`, the collider bounding every
     /// kind (relative Verlet distance 0.5, SudoDEM's `verletDist=-0.5`), an interaction loop with
     /// every geometry functor and the physics functors of the scene's material kinds with the law

@@ -10,8 +10,8 @@
 //! of the other dimension, truncated or corrupted gives an error and no scene.
 
 use crate::error::SimError;
-use crate::math::Dim;
 use crate::scene::Scene;
+use crate::space::Space;
 use flate2::read::ZlibDecoder;
 use flate2::write::ZlibEncoder;
 use flate2::{Compression, Crc};
@@ -32,14 +32,14 @@ const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]
 #[serde(bound = "")]
-struct Out<'a, D: Dim> {
+struct Out<'a, D: Space> {
     scene: &'a Scene<D>,
     extra: &'a [u8],
 }
 
 #[derive(Deserialize)]
 #[serde(bound = "")]
-struct In<D: Dim> {
+struct In<D: Space> {
     scene: Scene<D>,
     extra: Vec<u8>,
 }
@@ -49,7 +49,7 @@ fn corrupt(why: &str) -> SimError {
 }
 
 /// Serialise `scene` (plus the caller's `extra` bytes) into checkpoint bytes.
-pub fn save<D: Dim>(scene: &Scene<D>, extra: &[u8]) -> Result<Vec<u8>, SimError> {
+pub fn save<D: Space>(scene: &Scene<D>, extra: &[u8]) -> Result<Vec<u8>, SimError> {
     let raw = postcard::to_allocvec(&Out { scene, extra })
         .map_err(|e| SimError::Invalid(format!("cannot serialise the scene: {e}")))?;
     let mut enc = ZlibEncoder::new(Vec::with_capacity(raw.len() / 3 + 64), Compression::fast());
@@ -69,7 +69,7 @@ pub fn save<D: Dim>(scene: &Scene<D>, extra: &[u8]) -> Result<Vec<u8>, SimError>
 
 /// Read checkpoint bytes: the scene and the caller's extra bytes. Every check happens before
 /// anything is returned, so a failed load leaves the caller's scene untouched.
-pub fn load<D: Dim>(bytes: &[u8]) -> Result<(Scene<D>, Vec<u8>), SimError> {
+pub fn load<D: Space>(bytes: &[u8]) -> Result<(Scene<D>, Vec<u8>), SimError> {
     if bytes.len() < HEADER || &bytes[..8] != MAGIC {
         return Err(SimError::Invalid("not a sudodem checkpoint (missing the SUDODEM header)".into()));
     }
@@ -118,7 +118,7 @@ pub fn load<D: Dim>(bytes: &[u8]) -> Result<(Scene<D>, Vec<u8>), SimError> {
 /// hold values no constructor accepts: a negative radius, a NaN time step, an interaction with a
 /// body that does not exist): time step and time, materials, every body's state, material, mass,
 /// orientation and shape (finite positive size, finite box), and the interactions' body ids.
-fn validate_loaded<D: Dim>(s: &Scene<D>) -> Result<(), SimError> {
+fn validate_loaded<D: Space>(s: &Scene<D>) -> Result<(), SimError> {
     use crate::shape::{ShapeGeometry, ShapeSet};
     if !(s.dt.is_finite() && s.dt > 0.0) {
         return Err(SimError::range("dt", s.dt, "must be a finite number > 0"));
@@ -186,7 +186,7 @@ fn validate_loaded<D: Dim>(s: &Scene<D>) -> Result<(), SimError> {
     Ok(())
 }
 
-impl<D: Dim> Scene<D> {
+impl<D: Space> Scene<D> {
     /// Checkpoint bytes of the scene ([`save`]).
     pub fn to_checkpoint(&self) -> Result<Vec<u8>, SimError> {
         save(self, &[])

@@ -4,8 +4,9 @@
 
 use crate::body::Body;
 use crate::material::Material;
-use crate::math::{Dim, Real};
+use crate::math::Real;
 use crate::shape::ShapeGeometry;
+use crate::space::Space;
 
 /// `x^½` computed as `pow(x, 0.5)` of the C library, not `sqrt(x)`: the two differ in the last
 /// bit for about one value in a thousand, and this is what SudoDEM's Python `utils.PWaveTimeStep`
@@ -29,7 +30,7 @@ fn pow_half(x: Real) -> Real {
 ///
 /// `None` for a body that is not dynamic, has no mass, or has a shape without radius (a wall),
 /// and for a material without stiffness (`Kn = 0` or `E = 0`).
-pub fn body_critical_time_step<D: Dim>(b: &Body<D>, m: &Material) -> Option<Real> {
+pub fn body_critical_time_step<D: Space>(b: &Body<D>, m: &Material) -> Option<Real> {
     let massive = !b.erased && b.dynamic && b.state.mass > 0.0;
     if !massive {
         return None;
@@ -55,7 +56,7 @@ pub fn body_critical_time_step<D: Dim>(b: &Body<D>, m: &Material) -> Option<Real
 ///
 /// The leapfrog integration of a spring–mass pair is stable for `ω dt < 2` with
 /// `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`: a time step above the bound is close to that.
-pub fn body_stability_bound<D: Dim>(b: &Body<D>, m: &Material) -> Option<Real> {
+pub fn body_stability_bound<D: Space>(b: &Body<D>, m: &Material) -> Option<Real> {
     let t = body_critical_time_step(b, m)?;
     Some(match m.stiffness() {
         Some(_) => t,

@@ -1,6 +1,7 @@
 //! Interactions (potential and real contacts) and their container.
 
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Linear, Real};
+use crate::space::Space;
 use rustc_hash::FxHashMap;
 use serde::{Deserialize, Serialize};
 
@@ -8,7 +9,7 @@ use serde::{Deserialize, Serialize};
 /// The normal points from body 1 to body 2.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct ContactGeom<D: Dim> {
+pub struct ContactGeom<D: Space> {
     /// Unit normal, from body 1 to body 2.
     pub normal: D::V,
     /// Penetration depth (> 0 when overlapping).
@@ -22,7 +23,7 @@ pub struct ContactGeom<D: Dim> {
     pub kink: bool,
 }
 
-impl<D: Dim> ContactGeom<D> {
+impl<D: Space> ContactGeom<D> {
     /// Deepest point of body 1 inside body 2 (on body 1's surface): c + n·d/2.
     pub fn point1(&self) -> D::V {
         self.contact_point + self.normal * (0.5 * self.depth)
@@ -35,7 +36,7 @@ impl<D: Dim> ContactGeom<D> {
 
 /// Per-step kinematics of a contact that the law needs but that is not kept.
 #[derive(Clone, Copy, Debug)]
-pub struct ContactKinematics<D: Dim> {
+pub struct ContactKinematics<D: Space> {
     /// Relative velocity of body 2 w.r.t. body 1 at the contact point.
     pub rel_vel: D::V,
     /// Normal of the previous step (equal to the normal for a new contact).
@@ -62,7 +63,7 @@ pub struct RollingParams {
 /// Rolling resistance of a contact: parameters and the current moments on body 2.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct RollingState<D: Dim> {
+pub struct RollingState<D: Space> {
     /// Parameters.
     pub params: RollingParams,
     /// Rolling moment on body 2.
@@ -74,7 +75,7 @@ pub struct RollingState<D: Dim> {
 /// Contact physics: parameters fixed when the contact forms, and the forces of the law.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct ContactPhys<D: Dim> {
+pub struct ContactPhys<D: Space> {
     /// Normal stiffness kn.
     pub kn: Real,
     /// Tangential stiffness ks.
@@ -101,7 +102,7 @@ pub struct ContactPhys<D: Dim> {
     pub sliding: bool,
 }
 
-impl<D: Dim> ContactPhys<D> {
+impl<D: Space> ContactPhys<D> {
     /// Physics with the given parameters and zero forces.
     pub fn new(
         kn: Real,
@@ -134,7 +135,7 @@ impl<D: Dim> ContactPhys<D> {
 /// the scene's `forces.records`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Contact<D: Dim> {
+pub struct Contact<D: Space> {
     /// Geometry.
     pub geom: ContactGeom<D>,
     /// Physics.
@@ -147,7 +148,7 @@ pub struct Contact<D: Dim> {
 /// (16 bytes) because the narrow phase sweeps every potential pair at every step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Interaction<D: Dim> {
+pub struct Interaction<D: Space> {
     /// First body (the wall for wall–particle pairs).
     pub id1: u32,
     /// Second body.
@@ -156,7 +157,7 @@ pub struct Interaction<D: Dim> {
     pub contact: Option<Box<Contact<D>>>,
 }
 
-impl<D: Dim> Interaction<D> {
+impl<D: Space> Interaction<D> {
     /// A potential interaction.
     pub fn new(id1: u32, id2: u32) -> Self {
         Interaction { id1, id2, contact: None }
@@ -193,7 +194,7 @@ pub fn pair_key(a: u32, b: u32) -> (u32, u32) {
 /// The interaction container: a dense vector (deterministic order) and a pair index.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Interactions<D: Dim> {
+pub struct Interactions<D: Space> {
     /// The interactions, in a deterministic order.
     pub list: Vec<Interaction<D>>,
     index: FxHashMap<(u32, u32), u32>,
@@ -202,13 +203,13 @@ pub struct Interactions<D: Dim> {
     changes: usize,
 }
 
-impl<D: Dim> Default for Interactions<D> {
+impl<D: Space> Default for Interactions<D> {
     fn default() -> Self {
         Interactions { list: vec![], index: FxHashMap::default(), changes: 0 }
     }
 }
 
-impl<D: Dim> Interactions<D> {
+impl<D: Space> Interactions<D> {
     /// Number of interactions (potential and real).
     pub fn len(&self) -> usize {
         self.list.len()

@@ -56,6 +56,7 @@ pub mod diagnostics;
 pub mod engine;
 pub mod error;
 pub mod interaction;
+pub mod kinematics;
 pub mod law;
 pub mod material;
 pub mod math;
@@ -63,6 +64,8 @@ pub mod parallel;
 pub mod progress;
 pub mod scene;
 pub mod shape;
+pub mod space;
+pub mod state;
 pub mod utils;
 pub mod vtk;
 
@@ -75,6 +78,7 @@ pub mod prelude {
     pub use crate::contact::Algorithm;
     pub use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
     pub use crate::error::SimError;
+    pub use crate::kinematics::Kinematics;
     pub use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
     pub use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
     pub use crate::math::{Dim, Linear, Quat, Real, Vec2, Vec3, D2, D3};
@@ -83,4 +87,5 @@ pub mod prelude {
         ContactClass, PolySuperellipsoid, Shape2, Shape3, ShapeGeometry, ShapeKind, ShapeSet, Solid, Sphere,
         Superellipsoid, SupportMap, Wall,
     };
+    pub use crate::space::Space;
 }

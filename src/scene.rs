@@ -5,9 +5,10 @@ use crate::engine::{Engine, EngineSlot};
 use crate::error::SimError;
 use crate::interaction::Interactions;
 use crate::material::Material;
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Linear, Real};
 use crate::parallel;
 use crate::shape::ShapeGeometry;
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -15,7 +16,7 @@ use std::time::{Duration, Instant};
 /// Per-body force and torque accumulators (SudoDEM's `O.forces`).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Forces<D: Dim> {
+pub struct Forces<D: Space> {
     /// Force and torque of the current step, per body.
     pub fb: Vec<(D::V, D::A)>,
     /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
@@ -29,7 +30,7 @@ pub struct Forces<D: Dim> {
 
 /// Force and torques a contact applies to its two bodies.
 #[derive(Clone, Copy, Debug)]
-pub struct ContactForce<D: Dim> {
+pub struct ContactForce<D: Space> {
     /// Body 1 (gets −force).
     pub id1: u32,
     /// Body 2 (gets +force).
@@ -59,13 +60,13 @@ pub struct EnergyTracker {
     pub local_damping: Real,
 }
 
-impl<D: Dim> Default for Forces<D> {
+impl<D: Space> Default for Forces<D> {
     fn default() -> Self {
         Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![] }
     }
 }
 
-impl<D: Dim> Forces<D> {
+impl<D: Space> Forces<D> {
     /// Make room for `n` bodies.
     pub fn resize(&mut self, n: usize) {
         self.fb.resize(n, (D::V::zero(), D::A::zero()));
@@ -113,7 +114,7 @@ pub enum Yield {
 /// A simulation scene of dimension `D`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Scene<D: Dim> {
+pub struct Scene<D: Space> {
     /// Bodies (index = id).
     pub bodies: Vec<Body<D>>,
     /// Interactions.
@@ -147,7 +148,7 @@ pub struct Scene<D: Dim> {
     clock: Instant,
 }
 
-impl<D: Dim> Default for Scene<D> {
+impl<D: Space> Default for Scene<D> {
     fn default() -> Self {
         Scene {
             bodies: vec![],
@@ -169,7 +170,7 @@ impl<D: Dim> Default for Scene<D> {
     }
 }
 
-impl<D: Dim> Scene<D> {
+impl<D: Space> Scene<D> {
     /// An empty scene.
     pub fn new() -> Self {
         Self::default()
@@ -504,7 +505,7 @@ impl<D: Dim> Scene<D> {
 
 // ---------------------------------------------------------------- gravity, run diagnostics, progress
 
-impl<D: Dim> Scene<D> {
+impl<D: Space> Scene<D> {
     /// The gravity of the first `NewtonIntegrator` of the engine list (`None` without one).
     pub fn gravity(&self) -> Option<D::V> {
         self.engines.iter().find_map(|e| match &e.engine {

@@ -5,6 +5,7 @@ use crate::error::{check_finite, SimError};
 use crate::math::{Dim, Linear, Quat, Real, Vec3, D2, D3};
 use crate::scene::Scene;
 use crate::shape::{Shape2, Shape3, Sphere, Wall};
+use crate::space::Space;
 
 /// A dynamic sphere at `center` of radius `radius`, material `mat` (mass from its density).
 pub fn sphere(scene: &Scene<D3>, center: [Real; 3], radius: Real, mat: usize) -> Result<Body<D3>, SimError> {
@@ -84,7 +85,7 @@ pub fn facet(vertices: [Vec3; 3], mat: usize) -> Result<Body<D3>, SimError> {
 }
 
 /// An infinite wall (fixed, non-dynamic) at coordinate `position` along `axis`.
-pub fn wall<D: Dim>(position: Real, axis: usize, sense: i32) -> Result<(Wall, State<D>), SimError> {
+pub fn wall<D: Space>(position: Real, axis: usize, sense: i32) -> Result<(Wall, State<D>), SimError> {
     check_finite("position", position)?;
     let w = Wall::new(axis, sense, D::N)?;
     let mut pos = D::V::zero();

@@ -11,9 +11,10 @@ use super::{overlap, BoundFunctor};
 use crate::body::Body;
 use crate::error::SimError;
 use crate::interaction::Interactions;
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Linear, Real};
 use crate::parallel;
 use crate::shape::ShapeGeometry;
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
@@ -89,7 +90,7 @@ impl Default for InsertionSortCollider {
 
 /// May two bodies interact at all (mask overlap, one of them dynamic)?
 #[inline]
-fn may_collide<D: Dim>(a: &Body<D>, b: &Body<D>) -> bool {
+fn may_collide<D: Space>(a: &Body<D>, b: &Body<D>) -> bool {
     (a.mask & b.mask) != 0 && (a.dynamic || b.dynamic)
 }
 
@@ -110,7 +111,7 @@ impl InsertionSortCollider {
     }
 
     /// Run the broad phase: refresh boxes if needed and update the potential interactions.
-    pub fn run<D: Dim>(
+    pub fn run<D: Space>(
         &mut self,
         bodies: &[Body<D>],
         inter: &mut Interactions<D>,
@@ -185,7 +186,7 @@ impl InsertionSortCollider {
         Ok(())
     }
 
-    fn update_boxes<D: Dim>(&mut self, bodies: &[Body<D>], dt: Real) {
+    fn update_boxes<D: Space>(&mut self, bodies: &[Body<D>], dt: Real) {
         let n = D::N;
         let v = self.st.verlet;
         let (ti, vmin) = (self.target_interv, self.min_sweep_dist_factor.clamp(0.0, 1.0) * v);
@@ -215,7 +216,7 @@ impl InsertionSortCollider {
         }
     }
 
-    fn update_infinite<D: Dim>(&mut self, bodies: &[Body<D>], inter: &mut Interactions<D>) {
+    fn update_infinite<D: Space>(&mut self, bodies: &[Body<D>], inter: &mut Interactions<D>) {
         let n = D::N;
         let st = &self.st;
         for &w in &st.infinite {
@@ -237,7 +238,7 @@ impl InsertionSortCollider {
         }
     }
 
-    fn reinit<D: Dim>(
+    fn reinit<D: Space>(
         &mut self,
         bodies: &[Body<D>],
         inter: &mut Interactions<D>,
@@ -359,7 +360,7 @@ impl InsertionSortCollider {
 
 /// Insert a potential interaction with the ids in functor order (unbounded/wall shapes first,
 /// otherwise the smaller id first).
-fn insert_ordered<D: Dim>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32) {
+fn insert_ordered<D: Space>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32) {
     let (ka, kb) = (bodies[a as usize].shape.kind(), bodies[b as usize].shape.kind());
     let a_first = match (ka.first_rank(), kb.first_rank()) {
         (ra, rb) if ra != rb => ra < rb,

@@ -30,9 +30,9 @@ pub use sphere_sphere::sphere_sphere;
 pub use stats::{ContactStats, StatsSink};
 pub use wall_sphere::wall_sphere;
 
-use crate::body::State;
 use crate::math::{Dim, Quat, Real, Vec3, D2, D3};
 use crate::shape::{Shape2, Shape3, ShapeGeometry};
+use crate::state::State;
 use support::{Placed, Pose};
 
 /// Result of a narrow-phase query on a touching pair.

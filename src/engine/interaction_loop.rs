@@ -8,10 +8,11 @@ use crate::error::SimError;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
 use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Linear, Real};
 use crate::parallel;
 use crate::scene::{ContactForce, Scene};
 use crate::shape::{ShapeGeometry, ShapeKind};
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
 
 /// The interaction loop with its functors (SudoDEM `InteractionLoop([Ig2...],[Ip2...],[Law2...])`).
@@ -109,7 +110,7 @@ impl InteractionLoop {
     }
 
     /// Check that every pair of shapes and materials that can meet has its functors.
-    fn check<D: Dim>(&self, bodies: &[Body<D>], materials: &[Material]) -> Result<(), SimError> {
+    fn check<D: Space>(&self, bodies: &[Body<D>], materials: &[Material]) -> Result<(), SimError> {
         // Per shape kind: first body, count, any dynamic, unbounded.
         let mut kinds: Vec<(ShapeKind, usize, usize, bool, bool)> = Vec::new();
         for b in bodies.iter().filter(|b| b.bounded) {
@@ -197,7 +198,7 @@ impl InteractionLoop {
     }
 
     /// Run on the scene: update every interaction, then add contact forces to the bodies.
-    pub fn run<D: Dim>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
+    pub fn run<D: Space>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
         if self.checked_version != Some(scene.bodies_version) {
             self.check(&scene.bodies, &scene.materials)?;
             self.algos = self.algorithm_table();
@@ -284,7 +285,7 @@ impl InteractionLoop {
 }
 
 #[inline]
-fn update_interaction<D: Dim>(
+fn update_interaction<D: Space>(
     lp: &InteractionLoop,
     i: &mut Interaction<D>,
     bodies: &[Body<D>],

@@ -1,9 +1,10 @@
 //! `NewtonIntegrator`: leapfrog integration of Eqs. (1a)–(1b) with the local damping of Eq. (2a).
 
 use crate::error::SimError;
-use crate::math::{sign0, Dim, Linear, Real};
+use crate::math::{sign0, Linear, Real};
 use crate::parallel;
 use crate::scene::Scene;
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -44,7 +45,7 @@ impl NewtonIntegrator {
     }
 
     /// Advance every body by one time step.
-    pub fn run<D: Dim>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
+    pub fn run<D: Space>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
         let dt = scene.dt;
         let alpha = self.damping;
         let g = D::V::from_slice(&self.gravity[..D::N]);

@@ -9,11 +9,12 @@
 //!   rotation, capped by 0.25ξβ·fn·r and 0.65βμ·fn·r.
 
 use crate::interaction::{ContactGeom, ContactKinematics, ContactPhys};
-use crate::math::{Dim, Linear, Real};
+use crate::math::{Linear, Real};
+use crate::space::Space;
 
 /// Forces and torques produced by the law on a contact.
 #[derive(Clone, Copy, Debug)]
-pub struct LawOutput<D: Dim> {
+pub struct LawOutput<D: Space> {
     /// Total force on body 2 (body 1 gets the opposite).
     pub force: D::V,
     /// Torque on body 1 about its mass centre.
@@ -26,7 +27,7 @@ pub struct LawOutput<D: Dim> {
 
 /// Apply the law to a touching pair. `pos1`, `pos2` are the mass centres, `m_eff` the
 /// equivalent mass m1 m2/(m1+m2) (the dynamic body's mass against a fixed one).
-pub fn apply<D: Dim>(
+pub fn apply<D: Space>(
     g: &ContactGeom<D>,
     k: &ContactKinematics<D>,
     p: &mut ContactPhys<D>,

@@ -7,8 +7,9 @@ pub mod linear;
 use crate::contact::Algorithm;
 use crate::interaction::{ContactPhys, RollingParams};
 use crate::material::{Material, MaterialKind};
-use crate::math::{Dim, Real};
+use crate::math::Real;
 use crate::shape::ShapeKind;
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
 
 /// Geometry functors: each handles some pairs of shape kinds.
@@ -185,7 +186,7 @@ impl PhysFunctor {
     /// Contact physics of materials `m1`, `m2` for bodies of radii `radii` (Sections 2.2–2.3:
     /// stiffnesses as harmonic means, the smaller friction angle, the larger damping ratio).
     /// `wall_first`: body 1 is a wall (used unmixed by the superquadric functors).
-    pub fn make<D: Dim>(self, m1: &Material, m2: &Material, radii: [Real; 2], wall_first: bool) -> ContactPhys<D> {
+    pub fn make<D: Space>(self, m1: &Material, m2: &Material, radii: [Real; 2], wall_first: bool) -> ContactPhys<D> {
         let (f1, f2) = (m1.frict(), m2.frict());
         let tan_phi = f1.friction_angle.min(f2.friction_angle).tan();
         let betan = f1.betan.max(f2.betan);

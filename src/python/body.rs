@@ -7,6 +7,7 @@ use crate::math::{Dim, Linear, D2, D3};
 use crate::shape::{Shape2, Shape3, ShapeSet};
 #[allow(unused_imports)]
 use crate::shape::{ShapeGeometry, Solid};
+use crate::space::Space;
 use pyo3::exceptions::{PyIndexError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::{Arc, Mutex};
@@ -408,7 +409,7 @@ pub struct PyWall {
     pub(crate) body: Py<PyBody>,
 }
 
-fn radius_of<D: Dim>(b: &Body<D>) -> PyResult<f64> {
+fn radius_of<D: Space>(b: &Body<D>) -> PyResult<f64> {
     b.shape.equivalent_radius().ok_or_else(|| PyValueError::new_err("shape has no radius"))
 }
 
@@ -504,7 +505,7 @@ impl PyWall {
 }
 
 /// Shared body options of the `utils` constructors.
-pub fn finish_body<D: Dim>(
+pub fn finish_body<D: Space>(
     b: &mut Body<D>,
     dynamic: Option<bool>,
     fixed: bool,
@@ -528,7 +529,7 @@ pub fn finish_body<D: Dim>(
 /// inertia that is not a finite positive number (a radius of 1e300 overflows, 1e-300 underflows,
 /// an aspect ratio of 1e10 loses a moment of inertia): refuse it here, naming what went wrong,
 /// instead of letting a body with NaN or zero inertia into a scene.
-fn check_mass<D: Dim>(b: &Body<D>) -> PyResult<()> {
+fn check_mass<D: Space>(b: &Body<D>) -> PyResult<()> {
     use crate::shape::ShapeGeometry;
     let k = b.shape.kind();
     if matches!(k, crate::shape::ShapeKind::Wall | crate::shape::ShapeKind::Facet) {

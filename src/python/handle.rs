@@ -3,10 +3,11 @@
 
 use super::values::{extract_arr, extract_quat, Quaternion, Vector2, Vector3};
 use crate::error::SimError;
-use crate::math::{Dim, Real, D2, D3};
+use crate::math::{Real, D2, D3};
 use crate::scene::Scene;
 #[allow(unused_imports)]
 use crate::shape::{ShapeGeometry, Solid};
+use crate::space::Space;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -119,7 +120,7 @@ pub fn sim_err(e: SimError) -> PyErr {
 }
 
 /// Dimension-specific conversions between engine values and Python objects.
-pub trait DimPy: Dim {
+pub trait DimPy: Space {
     /// A position-like vector to Python (`Vector3` / `Vector2`).
     fn v_to_py(py: Python<'_>, v: &Self::V) -> PyResult<Py<PyAny>>;
     /// A position-like vector from Python.
