@@ -55,6 +55,7 @@ pub mod contact;
 pub mod diagnostics;
 pub mod engine;
 pub mod error;
+pub mod forces;
 pub mod interaction;
 pub mod kinematics;
 pub mod law;

@@ -13,92 +13,7 @@ use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-/// Per-body force and torque accumulators (SudoDEM's `O.forces`).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(bound = "")]
-pub struct Forces<D: Space> {
-    /// Force and torque of the current step, per body.
-    pub fb: Vec<(D::V, D::A)>,
-    /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
-    pub perm: Vec<(D::V, D::A)>,
-    any_perm: bool,
-    /// Forces of the real contacts of the last step, in interaction order, as consecutive
-    /// parts (one per parallel task; the interaction loop's force assembly reads them in order).
-    #[serde(skip)]
-    pub records: Vec<Vec<ContactForce<D>>>,
-}
-
-/// Force and torques a contact applies to its two bodies.
-#[derive(Clone, Copy, Debug)]
-pub struct ContactForce<D: Space> {
-    /// Body 1 (gets −force).
-    pub id1: u32,
-    /// Body 2 (gets +force).
-    pub id2: u32,
-    /// Force on body 2.
-    pub force: D::V,
-    /// Torque on body 1.
-    pub torque1: D::A,
-    /// Torque on body 2.
-    pub torque2: D::A,
-    /// Energy dissipated by Coulomb sliding in this step (for [`EnergyTracker`]).
-    pub friction_dissipation: Real,
-}
-
-/// Energies of `O.trackEnergy` / `O.energy` that are not functions of the state: what friction
-/// (Coulomb sliding), viscous damping and local (non-viscous) damping dissipated since tracking
-/// started. The state functions (kinetic, gravitational, elastic) are computed on demand.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct EnergyTracker {
-    /// Accumulate the dissipations (set by `O.trackEnergy`).
-    pub enabled: bool,
-    /// Energy dissipated by Coulomb sliding (`plastDissip`).
-    pub friction: Real,
-    /// Energy dissipated by the viscous contact forces (`viscDamp`).
-    pub viscous: Real,
-    /// Energy dissipated by the local damping of the integrator (`nonviscDamp`).
-    pub local_damping: Real,
-}
-
-impl<D: Space> Default for Forces<D> {
-    fn default() -> Self {
-        Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![] }
-    }
-}
-
-impl<D: Space> Forces<D> {
-    /// Make room for `n` bodies.
-    pub fn resize(&mut self, n: usize) {
-        self.fb.resize(n, (D::V::zero(), D::A::zero()));
-        self.perm.resize(n, (D::V::zero(), D::A::zero()));
-    }
-    /// Zero the forces, then add the permanent ones.
-    pub fn reset(&mut self) {
-        if self.any_perm {
-            self.fb.copy_from_slice(&self.perm);
-        } else {
-            self.fb.fill((D::V::zero(), D::A::zero()));
-        }
-    }
-    /// Add a force to body `id` (this step, or every step if `permanent`).
-    pub fn add_force(&mut self, id: usize, f: D::V, permanent: bool) {
-        if permanent {
-            self.perm[id].0 += f;
-            self.any_perm = true;
-        } else {
-            self.fb[id].0 += f;
-        }
-    }
-    /// Add a torque to body `id`.
-    pub fn add_torque(&mut self, id: usize, t: D::A, permanent: bool) {
-        if permanent {
-            self.perm[id].1 += t;
-            self.any_perm = true;
-        } else {
-            self.fb[id].1 += t;
-        }
-    }
-}
+pub use crate::forces::{ContactForce, EnergyTracker, Forces};
 
 /// What [`Scene::advance`] stopped at.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -267,6 +182,20 @@ impl<D: Space> Scene<D> {
         self.engines.push(EngineSlot::new(e));
     }
 
+    /// The parts of the scene the engines act on.
+    fn step_context(&mut self) -> crate::engine::StepContext<'_, D> {
+        crate::engine::StepContext {
+            bodies: &mut self.bodies,
+            bodies_version: self.bodies_version,
+            interactions: &mut self.interactions,
+            materials: &self.materials,
+            forces: &mut self.forces,
+            energy: &mut self.energy,
+            dt: self.dt,
+            iter: self.iter,
+        }
+    }
+
     /// Wall-clock seconds since the scene was created or loaded.
     pub fn real_time(&self) -> Real {
         self.clock.elapsed().as_secs_f64()
@@ -365,8 +294,8 @@ impl<D: Space> Scene<D> {
                         self.forces.reset();
                     }
                     Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version, self.dt)?,
-                    Engine::InteractionLoop(l) => l.run(self)?,
-                    Engine::Newton(n) => n.run(self)?,
+                    Engine::InteractionLoop(l) => l.run(&mut self.step_context())?,
+                    Engine::Newton(n) => n.run(&mut self.step_context())?,
                     Engine::External { schedule, .. } => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if schedule.due(self.iter, self.time, real) {

@@ -1,16 +1,17 @@
 //! `InteractionLoop`: narrow phase → physics (once per new contact) → law, in parallel over
 //! interactions; then the deterministic force assembly, in parallel over bodies.
 
+use super::StepContext;
 use crate::body::Body;
 use crate::contact::support::Pose;
 use crate::contact::{Algorithm, ContactStats, NarrowPhase, NarrowPhaseSettings, PairQuery, StatsSink};
 use crate::error::SimError;
+use crate::forces::ContactForce;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
 use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Linear, Real};
 use crate::parallel;
-use crate::scene::{ContactForce, Scene};
 use crate::shape::{ShapeGeometry, ShapeKind};
 use crate::space::Space;
 use serde::{Deserialize, Serialize};
@@ -198,7 +199,7 @@ impl InteractionLoop {
     }
 
     /// Run on the scene: update every interaction, then add contact forces to the bodies.
-    pub fn run<D: Space>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
+    pub fn run<D: Space>(&mut self, scene: &mut StepContext<'_, D>) -> Result<(), SimError> {
         if self.checked_version != Some(scene.bodies_version) {
             self.check(&scene.bodies, &scene.materials)?;
             self.algos = self.algorithm_table();

@@ -9,7 +9,34 @@ pub use interaction_loop::InteractionLoop;
 pub use newton::NewtonIntegrator;
 pub use periodic::PeriodicSchedule;
 
+use crate::body::Body;
+use crate::forces::{EnergyTracker, Forces};
+use crate::interaction::Interactions;
+use crate::material::Material;
+use crate::math::Real;
+use crate::space::Space;
 use serde::{Deserialize, Serialize};
+
+/// What an engine acts on in one step: the parts of a scene that the engines read and write
+/// (the scene builds it for each engine it runs, so engines do not depend on the scene).
+pub struct StepContext<'a, D: Space> {
+    /// The bodies.
+    pub bodies: &'a mut [Body<D>],
+    /// Changes whenever bodies were added, erased or changed in a way engines must notice.
+    pub bodies_version: u64,
+    /// The interactions.
+    pub interactions: &'a mut Interactions<D>,
+    /// The materials.
+    pub materials: &'a [Material],
+    /// Force and torque accumulators.
+    pub forces: &'a mut Forces<D>,
+    /// Dissipated energies.
+    pub energy: &'a mut EnergyTracker,
+    /// Time step.
+    pub dt: Real,
+    /// Step number.
+    pub iter: u64,
+}
 
 /// One engine of the scene's loop.
 #[derive(Clone, Debug, Serialize, Deserialize)]

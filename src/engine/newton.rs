@@ -1,9 +1,9 @@
 //! `NewtonIntegrator`: leapfrog integration of Eqs. (1a)–(1b) with the local damping of Eq. (2a).
 
+use super::StepContext;
 use crate::error::SimError;
 use crate::math::{sign0, Linear, Real};
 use crate::parallel;
-use crate::scene::Scene;
 use crate::space::Space;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -45,7 +45,7 @@ impl NewtonIntegrator {
     }
 
     /// Advance every body by one time step.
-    pub fn run<D: Space>(&mut self, scene: &mut Scene<D>) -> Result<(), SimError> {
+    pub fn run<D: Space>(&mut self, scene: &mut StepContext<'_, D>) -> Result<(), SimError> {
         let dt = scene.dt;
         let alpha = self.damping;
         let g = D::V::from_slice(&self.gravity[..D::N]);
@@ -61,7 +61,7 @@ impl NewtonIntegrator {
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
-        let vmax2 = parallel::for_each_mut_max(&mut scene.bodies, threshold, |b, body| {
+        let vmax2 = parallel::for_each_mut_max(&mut *scene.bodies, threshold, |b, body| {
             let st = &mut body.state;
             if !body.dynamic {
                 st.pos += st.vel * dt;

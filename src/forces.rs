@@ -1,0 +1,93 @@
+//! Force accumulation: per-body forces and torques, the contact forces of a step, and the
+//! energy dissipated (what the engines write and the scene keeps).
+
+use crate::math::{Linear, Real};
+use crate::space::Space;
+use serde::{Deserialize, Serialize};
+
+/// Per-body force and torque accumulators (SudoDEM's `O.forces`).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Forces<D: Space> {
+    /// Force and torque of the current step, per body.
+    pub fb: Vec<(D::V, D::A)>,
+    /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
+    pub perm: Vec<(D::V, D::A)>,
+    any_perm: bool,
+    /// Forces of the real contacts of the last step, in interaction order, as consecutive
+    /// parts (one per parallel task; the interaction loop's force assembly reads them in order).
+    #[serde(skip)]
+    pub records: Vec<Vec<ContactForce<D>>>,
+}
+
+/// Force and torques a contact applies to its two bodies.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactForce<D: Space> {
+    /// Body 1 (gets −force).
+    pub id1: u32,
+    /// Body 2 (gets +force).
+    pub id2: u32,
+    /// Force on body 2.
+    pub force: D::V,
+    /// Torque on body 1.
+    pub torque1: D::A,
+    /// Torque on body 2.
+    pub torque2: D::A,
+    /// Energy dissipated by Coulomb sliding in this step (for [`EnergyTracker`]).
+    pub friction_dissipation: Real,
+}
+
+/// Energies of `O.trackEnergy` / `O.energy` that are not functions of the state: what friction
+/// (Coulomb sliding), viscous damping and local (non-viscous) damping dissipated since tracking
+/// started. The state functions (kinetic, gravitational, elastic) are computed on demand.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct EnergyTracker {
+    /// Accumulate the dissipations (set by `O.trackEnergy`).
+    pub enabled: bool,
+    /// Energy dissipated by Coulomb sliding (`plastDissip`).
+    pub friction: Real,
+    /// Energy dissipated by the viscous contact forces (`viscDamp`).
+    pub viscous: Real,
+    /// Energy dissipated by the local damping of the integrator (`nonviscDamp`).
+    pub local_damping: Real,
+}
+
+impl<D: Space> Default for Forces<D> {
+    fn default() -> Self {
+        Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![] }
+    }
+}
+
+impl<D: Space> Forces<D> {
+    /// Make room for `n` bodies.
+    pub fn resize(&mut self, n: usize) {
+        self.fb.resize(n, (D::V::zero(), D::A::zero()));
+        self.perm.resize(n, (D::V::zero(), D::A::zero()));
+    }
+    /// Zero the forces, then add the permanent ones.
+    pub fn reset(&mut self) {
+        if self.any_perm {
+            self.fb.copy_from_slice(&self.perm);
+        } else {
+            self.fb.fill((D::V::zero(), D::A::zero()));
+        }
+    }
+    /// Add a force to body `id` (this step, or every step if `permanent`).
+    pub fn add_force(&mut self, id: usize, f: D::V, permanent: bool) {
+        if permanent {
+            self.perm[id].0 += f;
+            self.any_perm = true;
+        } else {
+            self.fb[id].0 += f;
+        }
+    }
+    /// Add a torque to body `id`.
+    pub fn add_torque(&mut self, id: usize, t: D::A, permanent: bool) {
+        if permanent {
+            self.perm[id].1 += t;
+            self.any_perm = true;
+        } else {
+            self.fb[id].1 += t;
+        }
+    }
+}
