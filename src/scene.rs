@@ -36,8 +36,8 @@ pub struct Scene<D: Space> {
     pub interactions: Interactions<D>,
     /// Materials.
     pub materials: Vec<Material>,
-    /// Labels of the materials (parallel to `materials`).
-    pub material_labels: Vec<String>,
+    /// Labels of the materials (parallel to `materials`; see [`Scene::material_label`]).
+    pub(crate) material_labels: Vec<String>,
     /// Engine list.
     pub engines: Vec<EngineSlot>,
     /// Force accumulators.
@@ -53,9 +53,9 @@ pub struct Scene<D: Space> {
     /// Stop at the end of the first step that reaches this simulated time (0: off).
     pub stop_at_time: Real,
     /// Bumped whenever bodies are added, removed or change how they are bounded.
-    pub bodies_version: u64,
+    pub(crate) bodies_version: u64,
     /// Index of the next engine to run within the current step.
-    pub engine_cursor: usize,
+    pub(crate) engine_cursor: usize,
     /// Dissipated energies (`O.trackEnergy`).
     #[serde(default)]
     pub energy: EnergyTracker,
@@ -114,7 +114,7 @@ impl<D: Space> Scene<D> {
             return Err(SimError::range(
                 "material",
                 b.material,
-                &format!("must be the id of a material in O.materials (0..{})", self.materials.len() as i64 - 1),
+                &format!("must be the id of a material of the scene (0..{})", self.materials.len() as i64 - 1),
             ));
         }
         if b.dynamic {
@@ -139,6 +139,27 @@ impl<D: Space> Scene<D> {
         self.forces.resize(self.bodies.len());
         self.bodies_version += 1;
         Ok(BodyId(self.bodies.len() - 1))
+    }
+
+    /// The label of material `id` (empty when it has none; `None` for an unknown id).
+    pub fn material_label(&self, id: usize) -> Option<&str> {
+        self.material_labels.get(id).map(|s| s.as_str())
+    }
+
+    /// The id of the material labelled `label`.
+    pub fn material_by_label(&self, label: &str) -> Option<usize> {
+        self.material_labels.iter().position(|l| l == label)
+    }
+
+    /// Changes whenever bodies are added, erased or changed in a way engines must notice.
+    pub fn bodies_version(&self) -> u64 {
+        self.bodies_version
+    }
+
+    /// Whether a step is in progress (an external engine interrupted it; the next
+    /// [`Scene::advance`] continues it).
+    pub fn mid_step(&self) -> bool {
+        self.engine_cursor != 0
     }
 
     /// The body of an id (`None` for an id never given).
@@ -193,6 +214,7 @@ impl<D: Space> Scene<D> {
             energy: &mut self.energy,
             dt: self.dt,
             iter: self.iter,
+            time: self.time,
         }
     }
 
@@ -204,7 +226,7 @@ impl<D: Space> Scene<D> {
     /// Check what must hold before stepping.
     fn validate_run(&self) -> Result<(), SimError> {
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(SimError::range("O.dt", self.dt, "must be a finite number > 0"));
+            return Err(SimError::range("dt", self.dt, "must be a finite number > 0"));
         }
         Ok(())
     }
@@ -296,6 +318,13 @@ impl<D: Space> Scene<D> {
                     Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version, self.dt)?,
                     Engine::InteractionLoop(l) => l.run(&mut self.step_context())?,
                     Engine::Newton(n) => n.run(&mut self.step_context())?,
+                    Engine::Custom(c) => {
+                        let real = self.clock.elapsed().as_secs_f64();
+                        if !c.schedule.due(self.iter, self.time, real) {
+                            continue;
+                        }
+                        c.run(&mut self.step_context())?
+                    }
                     Engine::External { schedule, .. } => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if schedule.due(self.iter, self.time, real) {

@@ -72,7 +72,7 @@ pub fn superquadric(
 }
 
 fn material_density(d: Option<Real>, mat: usize) -> Result<Real, SimError> {
-    d.ok_or_else(|| SimError::range("material", mat, "must be the id of a material in O.materials"))
+    d.ok_or_else(|| SimError::range("material", mat, "must be the id of a material of the scene"))
 }
 
 /// A fixed triangular facet body from three world vertices (SudoDEM's `utils.facet`); the body

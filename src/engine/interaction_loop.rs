@@ -150,7 +150,7 @@ impl InteractionLoop {
         for b in bodies.iter().filter(|b| b.bounded) {
             let Some(m) = materials.get(b.material) else {
                 return Err(SimError::NotFound(format!(
-                    "body #{} refers to material {} but O.materials has {}",
+                    "body #{} refers to material {} but the scene has {} materials",
                     b.id,
                     b.material,
                     materials.len()

@@ -1,10 +1,12 @@
 //! Engines: what a time step runs, in the order of the scene's engine list.
 
+mod custom;
 mod interaction_loop;
 mod newton;
 mod periodic;
 
 pub use crate::collider::InsertionSortCollider;
+pub use custom::CustomEngine;
 pub use interaction_loop::InteractionLoop;
 pub use newton::NewtonIntegrator;
 pub use periodic::PeriodicSchedule;
@@ -36,6 +38,8 @@ pub struct StepContext<'a, D: Space> {
     pub dt: Real,
     /// Step number.
     pub iter: u64,
+    /// Simulated time.
+    pub time: Real,
 }
 
 /// One engine of the scene's loop.
@@ -57,6 +61,8 @@ pub enum Engine {
         /// What it runs (interpreted by the driver).
         command: String,
     },
+    /// A Rust function run on the [`StepContext`] when its schedule is due.
+    Custom(CustomEngine),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -87,6 +93,7 @@ impl EngineSlot {
             Engine::InteractionLoop(_) => "InteractionLoop",
             Engine::Newton(_) => "NewtonIntegrator",
             Engine::External { .. } => "PyRunner",
+            Engine::Custom(_) => "CustomEngine",
         }
     }
 }

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 /// When a periodic engine runs (SudoDEM's `PeriodicEngine` attributes). It runs when any of the
 /// active periods (> 0) has elapsed since its last run; `nDo` limits the number of runs;
 /// `initRun` runs it at the first opportunity.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PeriodicSchedule {
     /// Period in iterations (0: off).
     pub iter_period: u64,
@@ -29,10 +29,27 @@ pub struct PeriodicSchedule {
     pub n_done: u64,
 }
 
+/// No period set (it never runs until one is), no limit on the number of runs.
+impl Default for PeriodicSchedule {
+    fn default() -> Self {
+        PeriodicSchedule {
+            iter_period: 0,
+            virt_period: 0.0,
+            real_period: 0.0,
+            n_do: -1,
+            init_run: false,
+            iter_last: 0,
+            virt_last: 0.0,
+            real_last: 0.0,
+            n_done: 0,
+        }
+    }
+}
+
 impl PeriodicSchedule {
     /// A schedule with the given periods (0 = off) and no limit.
     pub fn new(iter_period: u64, virt_period: Real, real_period: Real) -> Self {
-        PeriodicSchedule { iter_period, virt_period, real_period, n_do: -1, ..Default::default() }
+        PeriodicSchedule { iter_period, virt_period, real_period, ..Default::default() }
     }
     /// Decide whether it is due at (iter, time, real time) and, if so, record the run.
     pub fn due(&mut self, iter: u64, time: Real, real: Real) -> bool {

@@ -113,9 +113,20 @@ impl SceneHandle {
 
 /// Turn an engine error into a Python exception.
 pub fn sim_err(e: SimError) -> PyErr {
+    let e = match e {
+        SimError::OutOfRange { name, value, allowed } if name == "dt" => {
+            SimError::OutOfRange { name: "O.dt".into(), value, allowed }
+        }
+        e => e,
+    };
+    // The core speaks of the scene's materials; scripts know them as O.materials.
+    let msg = e
+        .to_string()
+        .replace("a material of the scene", "a material in O.materials")
+        .replace("but the scene has ", "but O.materials has ");
     match e {
-        SimError::NonFinite(_) => PyRuntimeError::new_err(e.to_string()),
-        _ => PyValueError::new_err(e.to_string()),
+        SimError::NonFinite(_) => PyRuntimeError::new_err(msg),
+        _ => PyValueError::new_err(msg),
     }
 }
 
