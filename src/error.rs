@@ -7,7 +7,14 @@ use thiserror::Error;
 pub enum SimError {
     /// An argument outside its allowed range: names the argument and the range.
     #[error("{name} = {value} is out of range: {allowed}")]
-    OutOfRange { name: String, value: String, allowed: String },
+    OutOfRange {
+        /// The argument's name.
+        name: String,
+        /// Its value, as text.
+        value: String,
+        /// The allowed range, in words.
+        allowed: String,
+    },
     /// A pair of shapes occurs in the scene but no geometry functor handles it.
     #[error("no Ig2 functor for the shape pair ({0}, {1}) of bodies #{2} and #{3}: add {4} to the InteractionLoop")]
     MissingGeomFunctor(String, String, usize, usize, String),

@@ -46,6 +46,10 @@
 //! assert!((st.pos.z - (0.01 - sag)).abs() < 1e-6, "z = {}", st.pos.z);
 //! ```
 
+// `!(x > 0.0)` is how this crate rejects NaN along with non-positive values: on purpose.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![warn(missing_docs)]
+
 pub mod body;
 pub mod bounding_volume;
 pub mod build;

@@ -8,13 +8,13 @@ use serde::{Deserialize, Serialize};
 /// modulus and the contact radii, `ks/kn` from `poisson`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FrictMat {
-    /// Young's modulus [Pa]; with `Ip2_FrictMat_FrictMat_FrictPhys`, kn = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2).
+    /// Young's modulus \[Pa\]; with `Ip2_FrictMat_FrictMat_FrictPhys`, kn = 2 E1 R1 E2 R2 / (E1 R1 + E2 R2).
     pub young: Real,
     /// Ratio ks/kn (YADE's "poisson").
     pub poisson: Real,
-    /// Friction angle φ [rad]; μ = tan φ.
+    /// Friction angle φ \[rad\]; μ = tan φ.
     pub friction_angle: Real,
-    /// Density [kg/m³].
+    /// Density \[kg/m³\].
     pub density: Real,
     /// Normal viscous damping ratio βn of Eq. (2b) (an extra of sudodem; 0 = off).
     pub betan: Real,
@@ -41,9 +41,9 @@ impl Default for FrictMat {
 pub struct RolFrictMat {
     /// The FrictMat part (young, poisson, friction angle, density, viscous ratios).
     pub frict: FrictMat,
-    /// Normal stiffness Kn [N/m].
+    /// Normal stiffness Kn \[N/m\].
     pub kn: Real,
-    /// Tangential stiffness Ks [N/m].
+    /// Tangential stiffness Ks \[N/m\].
     pub ks: Real,
     /// β of the rolling stiffness (Eq. 5a).
     pub alpha_kr: Real,
@@ -75,9 +75,9 @@ impl Default for RolFrictMat {
 pub struct KnKsMat {
     /// Friction angle, density and viscous ratios (`young`, `poisson` unused).
     pub frict: FrictMat,
-    /// Normal stiffness Kn [N/m].
+    /// Normal stiffness Kn \[N/m\].
     pub kn: Real,
-    /// Tangential stiffness Ks [N/m].
+    /// Tangential stiffness Ks \[N/m\].
     pub ks: Real,
 }
 
@@ -167,7 +167,7 @@ impl Material {
             }
         }
     }
-    /// Density [kg/m³].
+    /// Density \[kg/m³\].
     pub fn density(&self) -> Real {
         self.frict().density
     }

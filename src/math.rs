@@ -87,8 +87,8 @@ pub trait Linear:
     /// Build from a slice of exactly `LEN` components.
     fn from_slice(s: &[Real]) -> Self {
         let mut r = Self::zero();
-        for i in 0..Self::LEN {
-            r.set(i, s[i]);
+        for (i, x) in s.iter().enumerate().take(Self::LEN) {
+            r.set(i, *x);
         }
         r
     }

@@ -1,5 +1,5 @@
-//! The space a scene lives in: a dimension ([`Dim`]) with its kinematics ([`Kinematics`]) and its
-//! shapes. The layers below (math, shapes, contacts) know only [`Dim`]; bodies, the engines and the
+//! The space a scene lives in: a dimension ([`crate::math::Dim`]) with its kinematics ([`Kinematics`]) and its
+//! shapes. The layers below (math, shapes, contacts) know only [`crate::math::Dim`]; bodies, the engines and the
 //! scene are generic over [`Space`].
 
 use crate::contact::NarrowPhase;

@@ -11,7 +11,7 @@
 //! depth is `(pA − pB)·c` (lines 16–17), which equals `δA + δB − d_AB` (Eq. 30) when the shapes
 //! are exactly their kernels swept by the margin spheres.
 //!
-//! The margin is [`MARGIN_FRACTION`] of each shape's smallest half-length, so that the kernels
+//! The margin is [`HybridSettings::margin_fraction`] of each shape's smallest half-length, so that the kernels
 //! stay apart for any overlap below half the smaller particle's smallest half-length.
 
 use crate::contact::gjk::{gjk_distance, GjkSettings, GjkStatus};

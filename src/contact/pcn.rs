@@ -22,13 +22,13 @@ use crate::math::{Real, Vec3};
 pub struct PcnSettings {
     /// Iteration limit (for the hybrid, the point where PCN counts as converging slowly).
     pub max_iterations: u32,
-    /// Converged when the angle between `−d` and `c` is below this [rad] (Algorithm 1, line 7).
+    /// Converged when the angle between `−d` and `c` is below this \[rad\] (Algorithm 1, line 7).
     pub angle_tol: Real,
-    /// Stalled when the LM step is shorter than this [rad] (Algorithm 1, line 19).
+    /// Stalled when the LM step is shorter than this \[rad\] (Algorithm 1, line 19).
     pub step_tol: Real,
     /// Initial damping factor relative to the largest diagonal of `JᵀJ` (τ, line 15).
     pub tau: Real,
-    /// Forward-difference step of the Jacobian [rad].
+    /// Forward-difference step of the Jacobian \[rad\].
     pub fd_step: Real,
 }
 

@@ -33,7 +33,7 @@ pub struct HybridSettings {
     pub gjk_abs_tol: Real,
     /// GJK's iteration limit on the eroded shapes.
     pub gjk_max_iterations: u32,
-    /// Tilt [rad] of the four probes that test whether a normal is a (kink) minimum.
+    /// Tilt \[rad\] of the four probes that test whether a normal is a (kink) minimum.
     pub probe_step: Real,
     /// Overlaps closer than this fraction of the two bounding radii count as equal.
     pub overlap_tol: Real,

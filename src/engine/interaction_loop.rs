@@ -201,7 +201,7 @@ impl InteractionLoop {
     /// Run on the scene: update every interaction, then add contact forces to the bodies.
     pub fn run<D: Space>(&mut self, scene: &mut StepContext<'_, D>) -> Result<(), SimError> {
         if self.checked_version != Some(scene.bodies_version) {
-            self.check(&scene.bodies, &scene.materials)?;
+            self.check(scene.bodies, scene.materials)?;
             self.algos = self.algorithm_table();
             self.checked_version = Some(scene.bodies_version);
         }
@@ -286,6 +286,8 @@ impl InteractionLoop {
 }
 
 #[inline]
+// The hot per-pair update takes the scene's parts as split borrows rather than a struct.
+#[allow(clippy::too_many_arguments)]
 fn update_interaction<D: Space>(
     lp: &InteractionLoop,
     i: &mut Interaction<D>,

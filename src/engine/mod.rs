@@ -76,7 +76,7 @@ pub struct EngineSlot {
     pub dead: bool,
     /// Number of times it ran.
     pub exec_count: u64,
-    /// Total wall-clock time spent in it [ns].
+    /// Total wall-clock time spent in it \[ns\].
     pub exec_time: u64,
 }
 

@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The integrator. Translation: v(t+dt/2) = v(t−dt/2) + a·dt, x += v·dt, with a = F/m + g and
 /// each component damped as a ← a − α·a·sign(a·v) (Eq. 2a). Rotation of spherical bodies:
-/// ω += (T/I)·dt with the same damping on the torque; aspherical bodies: [`Dim::aspherical_rotation`].
+/// ω += (T/I)·dt with the same damping on the torque; aspherical bodies: [`crate::kinematics::Kinematics::aspherical_rotation`].
 /// Blocked DOFs keep their velocity; non-dynamic bodies move with their prescribed velocity.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct NewtonIntegrator {

@@ -64,7 +64,9 @@ pub struct PyLawFunctor {
 }
 
 /// Compatibility keywords and the values accepted for them.
-const UNSUPPORTED: &[(&str, fn(f64) -> bool)] =
+/// A test an unsupported attribute's value must pass to be accepted silently.
+type Accepts = fn(f64) -> bool;
+const UNSUPPORTED: &[(&str, Accepts)] =
     &[("aabbEnlargeFactor", |x| x <= 1.0), ("interactionDetectionFactor", |x| x == 1.0)];
 
 fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
@@ -381,6 +383,8 @@ impl RollingResistanceLawPy {
 // ---------------------------------------------------------------- engines
 
 /// Where an engine's data lives.
+// One per Python engine object: the detached slot's size does not matter.
+#[allow(clippy::large_enum_variant)]
 pub enum EngineInner {
     /// Not in `O.engines`.
     Detached(EngineSlot),

@@ -57,6 +57,9 @@ use crate::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder};
 use serde::{Deserialize, Serialize};
 
 /// A convex shape of a [`GjkParticle`]: its kernel, or the shape as given (module docs).
+// Kernels live inside the boxed `GjkParticle`; boxing the polyhedron too would only add an
+// indirection to its support function.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum GjkKernel {
     /// A ball of this radius (SudoDEM's `GJKSphere`, shape type 0).

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 /// A sphere in 3D, a disk in 2D.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sphere {
-    /// Radius [m].
+    /// Radius \[m\].
     pub radius: Real,
     /// Display colour.
     pub color: [Real; 3],
