@@ -4,7 +4,7 @@ use crate::body::{Body, State};
 use crate::error::{check_finite, SimError};
 use crate::math::{Dim, Linear, Quat, Real, Vec3, D2, D3};
 use crate::scene::Scene;
-use crate::shape::{Shape2, Shape3, Sphere, Wall};
+use crate::shape::{Shape2, Shape3, ShapeGeometry, Sphere, Wall};
 use crate::space::Space;
 
 /// A dynamic sphere at `center` of radius `radius`, material `mat` (mass from its density).
@@ -51,14 +51,35 @@ pub fn superquadric(
     mat: usize,
     inertia_scale: Real,
 ) -> Result<Body<D3>, SimError> {
-    let mp = *shape.mass_properties().ok_or_else(|| {
-        SimError::Invalid("superquadric() needs a superellipsoid, poly-superellipsoid or GJK particle".into())
+    shape.mass_properties().ok_or_else(|| {
+        SimError::Invalid(
+            "superquadric() needs a solid: superellipsoid, poly-superellipsoid, GJK particle or capsule".into(),
+        )
     })?;
     crate::error::check_positive("inertiaScale", inertia_scale)?;
     for (i, c) in pos.iter().enumerate() {
         check_finite(["pos[0]", "pos[1]", "pos[2]"][i], *c)?;
     }
     let rho = material_density(scene.materials.get(mat).map(|m| m.density()), mat)?;
+    let mut b = solid_body(shape, pos, shape_ori, rho, inertia_scale)?;
+    b.material = mat;
+    Ok(b)
+}
+
+/// A dynamic body of a convex solid (any shape with [`Shape3::mass_properties`]) of density `rho`:
+/// the state at the mass centre `pos` with the principal axes (the shape frame turned by
+/// `shape_ori`), mass `rho · volume`, inertia `rho · principal moments · inertia_scale`, the
+/// aspherical rotation; material 0 until set.
+pub fn solid_body(
+    shape: Shape3,
+    pos: Vec3,
+    shape_ori: Quat,
+    rho: Real,
+    inertia_scale: Real,
+) -> Result<Body<D3>, SimError> {
+    let mp = *shape
+        .mass_properties()
+        .ok_or_else(|| SimError::Invalid(format!("a {} has no mass properties: not a solid", shape.kind().name())))?;
     let state = State {
         pos,
         ori: shape_ori * mp.rotation,
@@ -66,7 +87,7 @@ pub fn superquadric(
         inertia: mp.principal_moments * (rho * inertia_scale),
         ..Default::default()
     };
-    let mut b = Body::new(shape, mat, state);
+    let mut b = Body::new(shape, 0, state);
     b.aspherical = true;
     Ok(b)
 }

@@ -6,7 +6,7 @@ use super::constructors::mat_density;
 use super::handle::sim_err;
 use super::superquadrics::body3;
 use super::values::{extract_arr, extract_quat, Vector3};
-use crate::body::{Body, State};
+use crate::body::State;
 use crate::math::{Quat, Vec3, D3};
 use crate::shape::{Capsule, Shape3, Solid};
 use pyo3::exceptions::PyTypeError;
@@ -81,16 +81,7 @@ pub fn _capsule(
         None => Quat::identity(),
     };
     let rho = mat_density(py, material)?;
-    let mp = *c.mass_properties();
-    let st = State::<D3> {
-        pos,
-        ori: q * mp.rotation,
-        mass: rho * mp.volume,
-        inertia: mp.principal_moments * rho,
-        ..Default::default()
-    };
-    let mut b = Body::new(Shape3::from(c), 0, st);
-    b.aspherical = true;
+    let mut b = crate::utils::solid_body(Shape3::from(c), pos, q, rho, 1.0).map_err(sim_err)?;
     finish_body(&mut b, dynamic, fixed, mask, color)?;
     Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))) })
 }

@@ -8,7 +8,7 @@ use super::constructors::mat_density;
 use super::handle::sim_err;
 use super::superquadrics::body3;
 use super::values::{extract_quat, Quaternion, Vector3};
-use crate::body::{Body, State};
+use crate::body::State;
 use crate::math::{Quat, Vec3, D3};
 use crate::shape::{Cone, ConvexPolyhedron, Cuboid, Cylinder, GjkKernel, GjkParticle, Shape3};
 #[allow(unused_imports)]
@@ -293,15 +293,7 @@ pub fn _gjk_particle(
         (None, _) => Vec3::zeros(),
     };
     let rho = mat_density(py, material)?;
-    let st = State::<D3> {
-        pos: p,
-        ori: q * mp.rotation,
-        mass: rho * mp.volume,
-        inertia: mp.principal_moments * rho,
-        ..Default::default()
-    };
-    let mut b = Body::new(Shape3::from(g), 0, st);
-    b.aspherical = true;
+    let mut b = crate::utils::solid_body(Shape3::from(g), p, q, rho, 1.0).map_err(sim_err)?;
     finish_body(&mut b, dynamic, fixed, mask, color)?;
     Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))) })
 }

@@ -372,30 +372,8 @@ impl GjkParticle {
     }
 }
 
-impl ShapeGeometry<D3> for GjkParticle {
-    fn kind(&self) -> ShapeKind {
-        ShapeKind::GjkParticle
-    }
-    fn contact_class(&self) -> ContactClass {
-        ContactClass::SweptKernel
-    }
-    /// Exact box of the particle (kernel ⊕ margin) from its support function.
-    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        solid_aabb(self, pos, ori)
-    }
-    /// Radius of the ball about the mass centre enclosing the particle (kernel ⊕ margin).
-    fn bounding_radius(&self) -> Option<Real> {
-        Some(self.bound)
-    }
-    /// Radius of the sphere of the given shape's volume (the rolling law's radius).
-    fn equivalent_radius(&self) -> Option<Real> {
-        Some(self.req)
-    }
-    /// The given shape's inradius ([`GjkKernel::inradius`]).
-    fn smallest_half_length(&self) -> Real {
-        self.given.inradius()
-    }
-}
+// Mass properties of the given shape (density 1, shape frame; module docs).
+cached_solid!(GjkParticle, ShapeKind::GjkParticle, ContactClass::SweptKernel, |s| s.given.inradius());
 
 /// The kernel (the given shape eroded by the margin) swept by the margin (Eq. 30); a ball kernel's
 /// radius counts as margin, so its kernel is its centre.
@@ -407,13 +385,6 @@ impl SupportMap<D3> for GjkParticle {
     #[inline]
     fn sweep_radius(&self) -> Real {
         self.margin + self.kernel.round_radius()
-    }
-}
-
-/// Mass properties of the given shape (density 1, shape frame; module docs).
-impl Solid for GjkParticle {
-    fn mass_properties(&self) -> &MassProperties {
-        &self.mass
     }
 }
 

@@ -9,6 +9,103 @@
 //! one in `convex3!` (its variant); the narrow phase (by its [`ContactClass`]), the bounding box,
 //! the mass of its bodies, energy and the VTK/POV-Ray output follow.
 
+/// The methods a superquadric shape takes from its eight octants ([`superellipsoid::Octants`]),
+/// written once for the superellipsoid (Eq. 6, the same half-lengths on both sides) and the
+/// poly-superellipsoid (Eqs. 7–8, half-lengths `$plus` on the positive sides, `$minus` on the
+/// negative ones, chosen by the signs of the point or direction).
+macro_rules! octant_shape_methods {
+    ($plus:ident, $minus:ident) => {
+        /// Inside–outside function, the left side of Eq. (6)/(7) with the half-lengths of the
+        /// octant of `x` (Eq. 8): `< 1` inside, `= 1` on the surface.
+        pub fn inside_outside(&self, x: &Vec3) -> Real {
+            self.oct.inside_outside(&self.$plus, &self.$minus, x)
+        }
+
+        /// Surface point of the parametric form Eq. (22) (half-lengths chosen by the signs of
+        /// `cos θ`, `sin θ`, `sin φ`), `θ ∈ [0, 2π)`, `φ ∈ [-π/2, π/2]`. Angles are reduced to the
+        /// nearest multiple of π/2 before taking sin/cos, so that `fl(π/2)` gives an exact zero
+        /// coordinate (otherwise `cos(fl(π/2))^eps1` would be ~0.02 at `eps1 = 0.1`).
+        pub fn surface_point(&self, theta: Real, phi: Real) -> Vec3 {
+            self.oct.surface_point(&self.$plus, &self.$minus, theta, phi)
+        }
+
+        /// Angles `(θ, φ)` of Eq. (22) of the surface point whose outward normal is `n` (Eq. 23,
+        /// half-lengths selected by the signs of `n`, Eq. 24; any non-zero length). Note: the
+        /// exponent of `|cos θ|` in Eq. (23b) is `(2-eps1)/(2-eps2)`, as follows from the gradient
+        /// of Eq. (6) and agrees with Eq. (37).
+        pub fn normal_angles(&self, n: &Vec3) -> (Real, Real) {
+            self.oct.normal_angles(&self.$plus, &self.$minus, n)
+        }
+
+        /// Support function `S(n)` (Eq. 12): the surface point with outward normal `n`, i.e. the
+        /// point of the shape maximising `n·x` (Eqs. 22–24 in the closed form of Eq. 37, with
+        /// `α2^(eps2/2)` in place of the misprinted `(1-α2)^(eps2/2)` of Eq. 37b). `n` need not be
+        /// unit; a zero direction returns the origin.
+        pub fn support(&self, n: &Vec3) -> Vec3 {
+            self.oct.support(&self.$plus, &self.$minus, n)
+        }
+
+        /// Outward unit normal at a surface point `x`: normalised gradient of the function of
+        /// Eq. (6)/(7).
+        pub fn normal(&self, x: &Vec3) -> Vec3 {
+            self.oct.normal(&self.$plus, &self.$minus, x)
+        }
+
+        /// Principal curvatures at a surface point `x`, from the gradient and Hessian of Eq. (6)/(7)
+        /// in the octant of `x` (see [`PrincipalCurvatures`] for the crests and poles). On a
+        /// coordinate plane the half-length for `x_i = 0` is the `+` one; where `eps = 1` the
+        /// curvature across such a plane of a poly-superellipsoid jumps between the two pieces and
+        /// this is the `+` side's value.
+        pub fn curvatures(&self, x: &Vec3) -> PrincipalCurvatures {
+            self.oct.curvatures(&self.$plus, &self.$minus, x)
+        }
+
+        /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner
+        /// of the box `[-r-, r+]` on each axis.
+        pub fn bounding_radius_about(&self, centre: &Vec3) -> Real {
+            let d = |i: usize| (self.$plus[i] - centre[i]).abs().max((self.$minus[i] + centre[i]).abs());
+            (d(0).powi(2) + d(1).powi(2) + d(2).powi(2)).sqrt()
+        }
+    };
+}
+
+/// [`ShapeGeometry`] and [`Solid`] of a convex solid that caches its mass properties (`mass`), its
+/// equivalent radius (`req`) and its bounding radius about the mass centre (`bound`): kind,
+/// contact class, the exact box from the support map, and the expression of its smallest
+/// half-length.
+macro_rules! cached_solid {
+    ($ty:ty, $kind:expr, $class:expr, |$s:ident| $smallest:expr) => {
+        impl ShapeGeometry<D3> for $ty {
+            fn kind(&self) -> ShapeKind {
+                $kind
+            }
+            fn contact_class(&self) -> ContactClass {
+                $class
+            }
+            /// Exact box from the support function along `±` world axes.
+            fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
+                solid_aabb(self, pos, ori)
+            }
+            fn bounding_radius(&self) -> Option<Real> {
+                Some(self.bound)
+            }
+            fn equivalent_radius(&self) -> Option<Real> {
+                Some(self.req)
+            }
+            fn smallest_half_length(&self) -> Real {
+                let $s = self;
+                $smallest
+            }
+        }
+
+        impl Solid for $ty {
+            fn mass_properties(&self) -> &MassProperties {
+                &self.mass
+            }
+        }
+    };
+}
+
 mod capsule;
 mod cone;
 mod cuboid;

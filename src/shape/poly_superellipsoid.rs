@@ -151,86 +151,21 @@ impl PolySuperellipsoid {
         self.oct.eps2
     }
 
-    /// Inside–outside function, the left side of Eq. (7) with the half-lengths of Eq. (8) chosen
-    /// by the signs of `x`: `< 1` inside, `= 1` on the surface.
-    pub fn inside_outside(&self, x: &Vec3) -> Real {
-        self.oct.inside_outside(&self.plus, &self.minus, x)
-    }
-
-    /// Surface point of Eq. (22) with the half-lengths of Eq. (8) chosen by the signs of
-    /// `cos θ`, `sin θ`, `sin φ`; `θ ∈ [0, 2π)`, `φ ∈ [-π/2, π/2]`.
-    pub fn surface_point(&self, theta: Real, phi: Real) -> Vec3 {
-        self.oct.surface_point(&self.plus, &self.minus, theta, phi)
-    }
-
-    /// Angles `(θ, φ)` of Eq. (22) of the surface point with outward normal `n`: Eq. (23) with the
-    /// half-lengths selected by the signs of `n` (Eq. 24).
-    pub fn normal_angles(&self, n: &Vec3) -> (Real, Real) {
-        self.oct.normal_angles(&self.plus, &self.minus, n)
-    }
-
-    /// Support function `S(n)`: the surface point with outward normal `n`, maximising `n·x` over the
-    /// shape; Eq. (37) (the closed form of Eqs. 22–24). `n` need not be unit; zero returns the origin.
-    pub fn support(&self, n: &Vec3) -> Vec3 {
-        self.oct.support(&self.plus, &self.minus, n)
-    }
-
-    /// Outward unit normal at a surface point `x`: normalised gradient of the function of Eq. (7).
-    pub fn normal(&self, x: &Vec3) -> Vec3 {
-        self.oct.normal(&self.plus, &self.minus, x)
-    }
-
-    /// Principal curvatures at a surface point `x` from the gradient and Hessian of Eq. (7) in the
-    /// octant of `x`. On a coordinate plane the half-length of Eq. (8) for `x_i = 0` is the `+`
-    /// one; where `eps = 1` the curvature across such a plane jumps between the two pieces and this
-    /// is the `+` side's value. Crests and poles as for [`crate::shape::Superellipsoid::curvatures`].
-    pub fn curvatures(&self, x: &Vec3) -> PrincipalCurvatures {
-        self.oct.curvatures(&self.plus, &self.minus, x)
-    }
-
-    /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
-    /// bounding box `[-rx-, rx+] × [-ry-, ry+] × [-rz-, rz+]`.
-    pub fn bounding_radius_about(&self, centre: &Vec3) -> Real {
-        let d = |i: usize| (self.plus[i] - centre[i]).abs().max((self.minus[i] + centre[i]).abs());
-        (d(0).powi(2) + d(1).powi(2) + d(2).powi(2)).sqrt()
-    }
+    octant_shape_methods!(plus, minus);
 }
 
-impl ShapeGeometry<D3> for PolySuperellipsoid {
-    fn kind(&self) -> ShapeKind {
-        ShapeKind::PolySuperellipsoid
-    }
-    fn contact_class(&self) -> ContactClass {
-        ContactClass::Smooth
-    }
-    /// Exact box from the support function (Eqs. 24, 37) along `±` world axes.
-    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        solid_aabb(self, pos, ori)
-    }
-    fn bounding_radius(&self) -> Option<Real> {
-        Some(self.bound)
-    }
-    fn equivalent_radius(&self) -> Option<Real> {
-        Some(self.req)
-    }
-    fn smallest_half_length(&self) -> Real {
-        self.plus.min().min(self.minus.min())
-    }
-}
+// Volume `(rx+ + rx-)(ry+ + ry-)(rz+ + rz-) · I(0,0,0)`, the mass centre (not the geometric
+// centre) and the full inertia tensor about it, density 1; closed form from the unit-octant Beta
+// integrals scaled per octant (see [`crate::shape::mass`]).
+cached_solid!(PolySuperellipsoid, ShapeKind::PolySuperellipsoid, ContactClass::Smooth, |s| s
+    .plus
+    .min()
+    .min(s.minus.min()));
 
 impl SupportMap<D3> for PolySuperellipsoid {
     #[inline]
     fn kernel_support(&self, n: &Vec3) -> Vec3 {
         PolySuperellipsoid::support(self, n)
-    }
-}
-
-/// Volume `(rx+ + rx-)(ry+ + ry-)(rz+ + rz-) · I(0,0,0)`, the mass centre (not the geometric
-/// centre) and the full inertia tensor about it, density 1; closed form from the unit-octant Beta
-/// integrals scaled per octant (see [`crate::shape::mass`]).
-impl Solid for PolySuperellipsoid {
-    fn mass_properties(&self) -> &MassProperties {
-        &self.mass
     }
 }
 

@@ -617,89 +617,18 @@ impl Superellipsoid {
         self.oct.eps2
     }
 
-    /// Inside–outside function, the left side of Eq. (6): `< 1` inside, `= 1` on the surface.
-    pub fn inside_outside(&self, x: &Vec3) -> Real {
-        self.oct.inside_outside(&self.r, &self.r, x)
-    }
-
-    /// Surface point of the parametric form Eq. (22), `θ ∈ [0, 2π)`, `φ ∈ [-π/2, π/2]`. Angles are
-    /// reduced to the nearest multiple of π/2 before taking sin/cos, so that `fl(π/2)` gives an exact
-    /// zero coordinate (otherwise `cos(fl(π/2))^eps1` would be ~0.02 at `eps1 = 0.1`).
-    pub fn surface_point(&self, theta: Real, phi: Real) -> Vec3 {
-        self.oct.surface_point(&self.r, &self.r, theta, phi)
-    }
-
-    /// Angles `(θ, φ)` of Eq. (22) of the surface point whose outward normal is `n` (Eq. 23; any
-    /// non-zero length). Note: the exponent of `|cos θ|` in Eq. (23b) is `(2-eps1)/(2-eps2)`, as
-    /// follows from the gradient of Eq. (6) and agrees with Eq. (37).
-    pub fn normal_angles(&self, n: &Vec3) -> (Real, Real) {
-        self.oct.normal_angles(&self.r, &self.r, n)
-    }
-
-    /// Support function `S(n)` (Eq. 12): the surface point with outward normal `n`, i.e. the point of
-    /// the shape maximising `n·x` (Eqs. 22–23 in the closed form of Eq. 37, with `α2^(eps2/2)` in
-    /// place of the misprinted `(1-α2)^(eps2/2)` of Eq. 37b). `n` need not be unit; a zero
-    /// direction returns the centre.
-    pub fn support(&self, n: &Vec3) -> Vec3 {
-        self.oct.support(&self.r, &self.r, n)
-    }
-
-    /// Outward unit normal at a surface point `x`: normalised gradient of the function of Eq. (6).
-    pub fn normal(&self, x: &Vec3) -> Vec3 {
-        self.oct.normal(&self.r, &self.r, x)
-    }
-
-    /// Principal curvatures at a surface point `x`, from the gradient and Hessian of Eq. (6) (see
-    /// [`PrincipalCurvatures`] for the treatment of the crests and poles).
-    pub fn curvatures(&self, x: &Vec3) -> PrincipalCurvatures {
-        self.oct.curvatures(&self.r, &self.r, x)
-    }
-
-    /// Radius of a sphere about `centre` (shape frame) enclosing the shape: the farthest corner of the
-    /// box `[-rx, rx] × [-ry, ry] × [-rz, rz]` (a tight bound for blocky shapes).
-    pub fn bounding_radius_about(&self, centre: &Vec3) -> Real {
-        ((self.r.x + centre.x.abs()).powi(2)
-            + (self.r.y + centre.y.abs()).powi(2)
-            + (self.r.z + centre.z.abs()).powi(2))
-        .sqrt()
-    }
+    octant_shape_methods!(r, r);
 }
 
-impl ShapeGeometry<D3> for Superellipsoid {
-    fn kind(&self) -> ShapeKind {
-        ShapeKind::Superellipsoid
-    }
-    fn contact_class(&self) -> ContactClass {
-        ContactClass::Smooth
-    }
-    /// Exact box from the support function (Eq. 37) along `±` world axes.
-    fn aabb(&self, pos: &Vec3, ori: &Quat) -> Aabb<D3> {
-        solid_aabb(self, pos, ori)
-    }
-    fn bounding_radius(&self) -> Option<Real> {
-        Some(self.bound)
-    }
-    fn equivalent_radius(&self) -> Option<Real> {
-        Some(self.req)
-    }
-    fn smallest_half_length(&self) -> Real {
-        self.r.min()
-    }
-}
+// Volume `8 rx ry rz · I(0,0,0)` with the unit-octant integral of [`crate::shape::mass`]
+// (`rx ry rz eps1 eps2 B(eps1/2, eps1/2) B(eps2/2, eps2+1)` in the usual form); the mass centre
+// is the origin (a superellipsoid is centrally symmetric).
+cached_solid!(Superellipsoid, ShapeKind::Superellipsoid, ContactClass::Smooth, |s| s.r.min());
 
 impl SupportMap<D3> for Superellipsoid {
     #[inline]
     fn kernel_support(&self, n: &Vec3) -> Vec3 {
         Superellipsoid::support(self, n)
-    }
-}
-
-/// Volume `8 rx ry rz · I(0,0,0)` with the unit-octant integral of [`crate::shape::mass`]
-/// (`rx ry rz eps1 eps2 B(eps1/2, eps1/2) B(eps2/2, eps2+1)` in the usual form); the mass centre
-/// is the origin (a superellipsoid is centrally symmetric).
-impl Solid for Superellipsoid {
-    fn mass_properties(&self) -> &MassProperties {
-        &self.mass
     }
 }
 
