@@ -157,6 +157,16 @@ pub struct Interaction<D: Space> {
     pub contact: Option<Box<Contact<D>>>,
 }
 
+impl<D: Space> Contact<D> {
+    /// The total force the contact applies to body 2 (body 1 gets the opposite), as the linear
+    /// law applied it at its last step: `n (kn d + normal viscous) + shear + shear viscous`
+    /// (Eqs. 2–3).
+    pub fn force_on_2(&self) -> D::V {
+        let (g, p) = (&self.geom, &self.phys);
+        g.normal * (p.kn * g.depth + p.normal_viscous) + p.shear_force + p.shear_viscous
+    }
+}
+
 impl<D: Space> Interaction<D> {
     /// A potential interaction.
     pub fn new(id1: u32, id2: u32) -> Self {

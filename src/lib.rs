@@ -65,6 +65,7 @@ pub mod kinematics;
 pub mod law;
 pub mod material;
 pub mod math;
+pub mod measure;
 pub mod parallel;
 pub mod progress;
 pub mod scene;

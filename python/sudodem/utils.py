@@ -6,7 +6,8 @@ from ._common import defaultMaterial, randomColor, resolve_material
 from . import _args as _a
 
 __all__ = ["sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
-           "aabbExtrema", "voxelPorosity", "facet", "setContactFriction", "calm"]
+           "aabbExtrema", "voxelPorosity", "facet", "setContactFriction", "calm", "getStress", "fabricTensor",
+           "avgNumInteractions", "getMeanCN", "porosity"]
 
 
 def _O():
@@ -118,3 +119,50 @@ def calm(mask=-1):
     """Zero the velocities and angular velocities of the bodies whose mask shares a bit with ``mask``."""
     from ._common import calm as _f
     _f(_O(), mask)
+
+
+def getStress(volume=0):
+    """Love–Weber stress of the assembly, Eq. (38) of the paper: ``σ = −(1/V) Σ_c f ⊗ l`` over the
+    contacts, ``f`` the force on the second body and ``l`` the branch vector from the first body's
+    mass centre (from the contact point for walls and facets) to the second's; **compression is
+    negative** (as SudoDEM/YADE). ``volume`` ≤ 0 (default 0) takes the volume of the box enclosing
+    the particles. Returns a ``Matrix3`` (zero without particles)."""
+    from .minieigen import Matrix3
+    s = _core._stress(3, _a.real("volume", volume))
+    return Matrix3(*s) if s is not None else Matrix3()
+
+
+def fabricTensor(splitTensor=False, revertSign=False, thresholdForce=float("nan")):
+    """Fabric tensor of the particle–particle contact normals, ``F = (1/N_c) Σ n ⊗ n`` (trace 1).
+    With ``splitTensor=True`` returns ``(F_strong, F_weak)``: the sums over the contacts whose
+    normal force is above / at most ``thresholdForce`` (NaN: the mean normal force), each divided
+    by the same ``N_c`` (they add up to ``F``). ``revertSign`` is accepted for SudoDEM scripts: a
+    fabric tensor has no sign to revert. Zero tensors without contacts."""
+    from .minieigen import Matrix3
+    t = _core._fabric(3, _a.real("thresholdForce", thresholdForce))
+    if t is None:
+        return (Matrix3(), Matrix3()) if splitTensor else Matrix3()
+    f, strong, weak = (Matrix3(*m) for m in t)
+    return (strong, weak) if _a.boolean("splitTensor", splitTensor) else f
+
+
+def avgNumInteractions(cutoff=0.0, skipFree=False, considerClumps=False):
+    """Coordination number ``Z = 2C/N`` of the particles (C particle–particle contacts, N
+    particles; walls and facets are not particles). ``skipFree=True``: the mechanical coordination
+    number ``(2C − N1)/(N − N0 − N1)`` (Thornton 2000) without the particles of 0 or 1 contact.
+    ``cutoff`` in [0, 0.5): only particles whose centre is inside the particles' box shrunk by that
+    fraction on each side. ``considerClumps`` is accepted (no clumps yet). 0 without particles."""
+    z = _core._coordination(3, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree))
+    return 0.0 if z is None else z
+
+
+def getMeanCN():
+    """Mean coordination number of the particles, ``2C/N`` (``avgNumInteractions()``)."""
+    return avgNumInteractions()
+
+
+def porosity(volume=-1):
+    """Porosity ``1 − V_particles/V`` (exact shape volumes); ``volume`` ≤ 0 (default) takes the box
+    enclosing the particles. NaN without particles."""
+    p = _core._porosity(3, _a.real("volume", volume))
+    return float("nan") if p is None else p

@@ -155,3 +155,55 @@ pub fn set_num_threads(n: i64) -> PyResult<()> {
     }
     crate::parallel::set_num_threads(n as usize).map_err(sim_err)
 }
+
+/// Love–Weber stress (Eq. 38, compression negative) of the scene of dimension `dim` as rows of a
+/// 3×3 tensor (`volume <= 0`: the particles' box); None without particles.
+#[pyfunction]
+#[pyo3(signature = (dim = 3, volume = 0.0))]
+pub fn _stress(py: Python<'_>, dim: usize, volume: f64) -> PyResult<Option<[[f64; 3]; 3]>> {
+    if !volume.is_finite() {
+        return Err(PyValueError::new_err(format!(
+            "volume = {volume} is out of range: must be a finite number (<= 0: the particles' box)"
+        )));
+    }
+    let h = global(dim);
+    let g = h.lock(py);
+    Ok(crate::with_scene!(&*g, s, D => crate::measure::love_weber_stress(s, Some(volume))))
+}
+
+/// Fabric tensors (all, strong, weak) of the particle contacts of the scene of dimension `dim`
+/// (`threshold` NaN: the mean normal force); None without contacts.
+#[pyfunction]
+#[pyo3(signature = (dim = 3, threshold = f64::NAN))]
+#[allow(clippy::type_complexity)]
+pub fn _fabric(py: Python<'_>, dim: usize, threshold: f64) -> Option<([[f64; 3]; 3], [[f64; 3]; 3], [[f64; 3]; 3])> {
+    let h = global(dim);
+    let g = h.lock(py);
+    crate::with_scene!(&*g, s, D => crate::measure::fabric_tensors(s, Some(threshold)))
+}
+
+/// Coordination number of the scene of dimension `dim` (see `measure::coordination_number`).
+#[pyfunction]
+#[pyo3(signature = (dim = 3, cutoff = 0.0, skip_free = false))]
+pub fn _coordination(py: Python<'_>, dim: usize, cutoff: f64, skip_free: bool) -> PyResult<Option<f64>> {
+    if !(0.0..0.5).contains(&cutoff) {
+        return Err(PyValueError::new_err(format!("cutoff = {cutoff} is out of range: must be in [0, 0.5)")));
+    }
+    let h = global(dim);
+    let g = h.lock(py);
+    Ok(crate::with_scene!(&*g, s, D => crate::measure::coordination_number(s, cutoff, skip_free)))
+}
+
+/// Porosity of the scene of dimension `dim` in `volume` (`<= 0`: the particles' box).
+#[pyfunction]
+#[pyo3(signature = (dim = 3, volume = -1.0))]
+pub fn _porosity(py: Python<'_>, dim: usize, volume: f64) -> PyResult<Option<f64>> {
+    if !volume.is_finite() {
+        return Err(PyValueError::new_err(format!(
+            "volume = {volume} is out of range: must be a finite number (<= 0: the particles' box)"
+        )));
+    }
+    let h = global(dim);
+    let g = h.lock(py);
+    Ok(crate::with_scene!(&*g, s, D => crate::measure::porosity(s, Some(volume))))
+}

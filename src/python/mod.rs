@@ -104,6 +104,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(constructors::_disk, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_wall, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_unbalanced_force, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_stress, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_fabric, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_coordination, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_porosity, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_kinetic_energy, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_critical_time_step, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::set_num_threads, m)?)?;
