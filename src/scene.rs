@@ -318,6 +318,7 @@ impl<D: Space> Scene<D> {
                     Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version, self.dt)?,
                     Engine::InteractionLoop(l) => l.run(&mut self.step_context())?,
                     Engine::Newton(n) => n.run(&mut self.step_context())?,
+                    Engine::Kinematic(k) => k.run(&mut self.step_context())?,
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {

@@ -2,12 +2,14 @@
 
 mod custom;
 mod interaction_loop;
+mod kinematic;
 mod newton;
 mod periodic;
 
 pub use crate::collider::InsertionSortCollider;
 pub use custom::CustomEngine;
 pub use interaction_loop::InteractionLoop;
+pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
 pub use periodic::PeriodicSchedule;
 
@@ -63,6 +65,8 @@ pub enum Engine {
     },
     /// A Rust function run on the [`StepContext`] when its schedule is due.
     Custom(CustomEngine),
+    /// `TranslationEngine`, `RotationEngine`, `ForceEngine`.
+    Kinematic(KinematicEngine),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -94,6 +98,7 @@ impl EngineSlot {
             Engine::Newton(_) => "NewtonIntegrator",
             Engine::External { .. } => "PyRunner",
             Engine::Custom(_) => "CustomEngine",
+            Engine::Kinematic(k) => k.class_name(),
         }
     }
 }
