@@ -30,6 +30,7 @@ from ._core import (
     Ip2_FrictMat_FrictMat_FrictPhys, Ip2_RolFrictMat_RolFrictMat_RolFrictPhys,
     Law2_ScGeom_FrictPhys_CundallStrack, RollingResistanceLaw,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
+    TranslationEngine, RotationEngine, ForceEngine,
     setNumThreads,
 )
 
@@ -135,6 +136,7 @@ __all__ = [
     "Ip2_FrictMat_FrictMat_FrictPhys", "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
+    "TranslationEngine", "RotationEngine", "ForceEngine",
     "setNumThreads", "numThreads",
     "vtk", "VTKRecorder", "qt", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "NotYetAvailableError", "setContactFriction", "calm",
 ] + sorted(_MISSING)

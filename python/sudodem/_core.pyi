@@ -203,6 +203,15 @@ class InteractionLoop(Engine):
 class NewtonIntegrator(Engine):
     damping: float; gravity: Any; maxVelocitySq: float; quiet_system_flag: bool; isSuperquadrics: int
     def __init__(self, damping: float = 0.2, gravity: Optional[VecLike] = None, **kwargs: Any) -> None: ...
+class TranslationEngine(Engine):
+    ids: List[int]; velocity: float; translationAxis: Any
+    def __init__(self, **kwargs: Any) -> None: ...
+class RotationEngine(Engine):
+    ids: List[int]; angularVelocity: float; rotationAxis: Any; rotateAroundZero: bool; zeroPoint: Any
+    def __init__(self, **kwargs: Any) -> None: ...
+class ForceEngine(Engine):
+    ids: List[int]; force: Any
+    def __init__(self, **kwargs: Any) -> None: ...
 class PyRunner(Engine):
     command: str; iterPeriod: int; virtPeriod: float; realPeriod: float; nDo: int; initRun: bool
     iterLast: int; virtLast: float; realLast: float; nDone: int

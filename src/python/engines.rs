@@ -4,7 +4,10 @@
 use super::handle::SceneHandle;
 use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
 use crate::collider::BoundFunctor as RBound;
-use crate::engine::{Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
+use crate::engine::{
+    Engine, EngineSlot, InsertionSortCollider, InteractionLoop, KinematicEngine, Motion, NewtonIntegrator,
+    PeriodicSchedule,
+};
 use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
 use crate::shape::ShapeKind;
 #[allow(unused_imports)]
@@ -485,6 +488,21 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
         ("quiet_system_flag", Engine::Newton(n)) => o(n.quiet_system_flag.into_pyobject(py)?.to_owned().into_any()),
         ("isSuperquadrics", Engine::Newton(n)) => o(n.is_superquadrics.into_pyobject(py)?.into_any()),
         ("exactAsphericalRot", Engine::Newton(_)) => o(true.into_pyobject(py)?.to_owned().into_any()),
+        ("ids", Engine::Kinematic(k)) => o(k.ids.clone().into_pyobject(py)?.into_any()),
+        (_, Engine::Kinematic(k)) => match (name, &k.motion) {
+            ("velocity", Motion::Translation { velocity, .. }) => o(velocity.into_pyobject(py)?.into_any()),
+            ("translationAxis", Motion::Translation { axis, .. }) => Some(vec_to_py(py, axis, dim)?),
+            ("angularVelocity", Motion::Rotation { angular_velocity, .. }) => {
+                o(angular_velocity.into_pyobject(py)?.into_any())
+            }
+            ("rotationAxis", Motion::Rotation { axis, .. }) => Some(vec_to_py(py, axis, 3)?),
+            ("rotateAroundZero", Motion::Rotation { around_zero, .. }) => {
+                o(around_zero.into_pyobject(py)?.to_owned().into_any())
+            }
+            ("zeroPoint", Motion::Rotation { zero_point, .. }) => Some(vec_to_py(py, zero_point, dim)?),
+            ("force", Motion::Force { force }) => Some(vec_to_py(py, force, dim)?),
+            _ => None,
+        },
         ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
         (_, Engine::External { schedule: s, .. }) => match name {
             "iterPeriod" => o(s.iter_period.into_pyobject(py)?.into_any()),
@@ -543,6 +561,21 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
             n.is_superquadrics = super::values::arg_int(v, "isSuperquadrics", 0, 4)? as _
         }
         ("exactAsphericalRot" | "kinSplit" | "warnNoForceReset", Engine::Newton(_)) => {}
+        ("ids", Engine::Kinematic(k)) => k.ids = ids_from(v)?,
+        (_, Engine::Kinematic(k)) => match (name, &mut k.motion) {
+            ("velocity", Motion::Translation { velocity, .. }) => *velocity = num("velocity")?,
+            ("translationAxis", Motion::Translation { axis, .. }) => *axis = vec_arg(v, "translationAxis")?,
+            ("angularVelocity", Motion::Rotation { angular_velocity, .. }) => {
+                *angular_velocity = num("angularVelocity")?
+            }
+            ("rotationAxis", Motion::Rotation { axis, .. }) => *axis = extract_arr::<3>(v, "rotationAxis")?,
+            ("rotateAroundZero", Motion::Rotation { around_zero, .. }) => {
+                *around_zero = super::values::arg_bool(v, "rotateAroundZero")?
+            }
+            ("zeroPoint", Motion::Rotation { zero_point, .. }) => *zero_point = vec_arg(v, "zeroPoint")?,
+            ("force", Motion::Force { force }) => *force = vec_arg(v, "force")?,
+            _ => return Ok(false),
+        },
         ("command", Engine::External { command, .. }) => *command = v.extract()?,
         (_, Engine::External { schedule: s, .. }) => match name {
             "iterPeriod" => s.iter_period = nonneg_int(v, "iterPeriod")?,
@@ -585,6 +618,38 @@ fn gravity_from(v: &Bound<'_, PyAny>) -> PyResult<([f64; 3], usize)> {
     let a = extract_arr::<2>(v, "gravity")
         .map_err(|_| PyValueError::new_err("gravity: expected 3 components in 3D (x, y, z), 2 in 2D (x, y)"))?;
     Ok(([a[0], a[1], 0.0], 2))
+}
+
+/// A vector argument of 3 components (3D) or 2 (2D, z = 0), finite.
+fn vec_arg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 3]> {
+    let a = match extract_arr::<3>(v, what) {
+        Ok(a) => a,
+        Err(_) => {
+            let a = extract_arr::<2>(v, what).map_err(|_| {
+                PyValueError::new_err(format!("{what}: expected 3 components in 3D (x, y, z), 2 in 2D (x, y)"))
+            })?;
+            [a[0], a[1], 0.0]
+        }
+    };
+    for x in a {
+        finite(x, what)?;
+    }
+    Ok(a)
+}
+
+/// A list of body ids (integers ≥ 0).
+fn ids_from(v: &Bound<'_, PyAny>) -> PyResult<Vec<usize>> {
+    let mut out = vec![];
+    for x in list_of(v, "ids")? {
+        let i: i64 = x
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("ids must be body ids (integers), got {}", type_name(&x))))?;
+        if i < 0 {
+            return Err(PyValueError::new_err(format!("ids: {i} is out of range: body ids are >= 0")));
+        }
+        out.push(i as usize);
+    }
+    Ok(out)
 }
 
 /// The error of a vector argument of the wrong dimension for the scene it is used in.
@@ -874,6 +939,42 @@ impl PyNewton {
         Ok(PyClassInitializer::from(eng).add_subclass(PyNewton))
     }
 }
+
+macro_rules! kinematic_class {
+    ($rs:ident, $pyname:literal, $doc:literal, $motion:expr) => {
+        #[doc = $doc]
+        #[pyclass(name = $pyname, module = "sudodem._core", extends = PyEngine)]
+        pub struct $rs;
+        #[pymethods]
+        impl $rs {
+            #[new]
+            #[pyo3(signature = (**kwargs))]
+            fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+                let e = Engine::Kinematic(KinematicEngine { ids: vec![], motion: $motion });
+                Ok(PyClassInitializer::from(detached(e, kwargs, $pyname, vec![], &[])?).add_subclass($rs))
+            }
+        }
+    };
+}
+
+kinematic_class!(
+    PyTranslationEngine,
+    "TranslationEngine",
+    "`TranslationEngine(ids=[], velocity=0, translationAxis=(0,0,0))`: every step sets the velocity of the bodies `ids` to `velocity · translationAxis/|translationAxis|` (non-dynamic bodies are moved by it).",
+    Motion::Translation { velocity: 0.0, axis: [0.0; 3] }
+);
+kinematic_class!(
+    PyRotationEngine,
+    "RotationEngine",
+    "`RotationEngine(ids=[], angularVelocity=0, rotationAxis=(1,0,0), rotateAroundZero=False, zeroPoint=(0,0,0))`: every step sets the angular velocity of the bodies `ids` (and, with `rotateAroundZero`, their velocity of a rigid rotation about `zeroPoint`).",
+    Motion::Rotation { angular_velocity: 0.0, axis: [1.0, 0.0, 0.0], around_zero: false, zero_point: [0.0; 3] }
+);
+kinematic_class!(
+    PyForceEngine,
+    "ForceEngine",
+    "`ForceEngine(ids=[], force=(0,0,0))`: adds `force` to the bodies `ids` every step (place it after `ForceResetter`).",
+    Motion::Force { force: [0.0; 3] }
+);
 
 /// What a `PyRunner` runs.
 pub enum PyCommand {

@@ -96,6 +96,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCollider>()?;
     m.add_class::<PyInteractionLoop>()?;
     m.add_class::<PyNewton>()?;
+    m.add_class::<PyTranslationEngine>()?;
+    m.add_class::<PyRotationEngine>()?;
+    m.add_class::<PyForceEngine>()?;
     m.add_class::<PyPyRunner>()?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;

@@ -9,6 +9,7 @@ from .._core import (
     Ip2_FrictMat_FrictMat_FrictPhys, Ip2_RolFrictMat_RolFrictMat_RolFrictPhys,
     Law2_ScGeom_FrictPhys_CundallStrack, RollingResistanceLaw,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
+    TranslationEngine, RotationEngine, ForceEngine,
     setNumThreads,
 )
 
@@ -39,5 +40,6 @@ __all__ = [
     "Ip2_FrictMat_FrictMat_FrictPhys", "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
+    "TranslationEngine", "RotationEngine", "ForceEngine",
     "setNumThreads", "Quaternion", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "setContactFriction", "calm", "qt", "NotYetAvailableError",
 ] + sorted(_MISSING)
