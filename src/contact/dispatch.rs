@@ -49,24 +49,32 @@ pub fn pair_algorithm(a: ContactClass, b: ContactClass) -> Option<PairAlgorithm>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shape::ContactClass::*;
+    use crate::shape::ContactClass as C;
 
     #[test]
     fn every_ordered_pair_of_classes_has_its_algorithm() {
-        let all = [Ball, HalfSpace, Smooth, SweptKernel];
-        for a in all {
-            for b in all {
-                let got = pair_algorithm(a, b);
-                let want = match (a, b) {
-                    (_, HalfSpace) => None,
-                    (HalfSpace, Ball) => Some(PairAlgorithm::WallSphere),
-                    (HalfSpace, _) => Some(PairAlgorithm::WallSupport),
-                    (Ball, Ball) => Some(PairAlgorithm::SphereSphere),
-                    (Smooth, Smooth) | (Ball, Smooth) | (Smooth, Ball) => Some(PairAlgorithm::Smooth),
-                    _ => Some(PairAlgorithm::SweptKernels),
-                };
-                assert_eq!(got, want, "{a:?} with {b:?}");
-            }
+        use PairAlgorithm as P;
+        // The table of the module docs, written out cell by cell (body 1, body 2, algorithm).
+        let table = [
+            (C::Ball, C::Ball, Some(P::SphereSphere)),
+            (C::Ball, C::HalfSpace, None),
+            (C::Ball, C::Smooth, Some(P::Smooth)),
+            (C::Ball, C::SweptKernel, Some(P::SweptKernels)),
+            (C::HalfSpace, C::Ball, Some(P::WallSphere)),
+            (C::HalfSpace, C::HalfSpace, None),
+            (C::HalfSpace, C::Smooth, Some(P::WallSupport)),
+            (C::HalfSpace, C::SweptKernel, Some(P::WallSupport)),
+            (C::Smooth, C::Ball, Some(P::Smooth)),
+            (C::Smooth, C::HalfSpace, None),
+            (C::Smooth, C::Smooth, Some(P::Smooth)),
+            (C::Smooth, C::SweptKernel, Some(P::SweptKernels)),
+            (C::SweptKernel, C::Ball, Some(P::SweptKernels)),
+            (C::SweptKernel, C::HalfSpace, None),
+            (C::SweptKernel, C::Smooth, Some(P::SweptKernels)),
+            (C::SweptKernel, C::SweptKernel, Some(P::SweptKernels)),
+        ];
+        for (a, b, want) in table {
+            assert_eq!(pair_algorithm(a, b), want, "{a:?} with {b:?}");
         }
     }
 }
