@@ -5,7 +5,7 @@ use crate::body::BodyId;
 use crate::collider::BoundFunctor;
 use crate::engine::{Engine, InsertionSortCollider, InteractionLoop, NewtonIntegrator};
 use crate::error::SimError;
-use crate::law::{GeomFunctor, LawFunctor, PhysFunctor};
+use crate::law::{GeomFunctor, HertzFamily, LawFunctor, PhysFunctor};
 use crate::material::MaterialKind;
 use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
 use crate::scene::Scene;
@@ -102,23 +102,19 @@ impl Scene<D2> {
 impl<D: Space> Scene<D> {
     /// Replace the engine list by the standard one: `ForceResetter`, the collider bounding every
     /// kind (relative Verlet distance 0.5, SudoDEM's `verletDist=-0.5`), an interaction loop with
-    /// every geometry functor and the physics functors of the scene's material kinds with the law
-    /// of the first material (`Law2_ScGeom_FrictPhys_CundallStrack` for `FrictMat`,
+    /// every geometry functor and the physics functors of the scene's material kinds with, for linear and for Hertzian contacts, the law
+    /// of the first material of that kind (`Law2_ScGeom_FrictPhys_CundallStrack` for `FrictMat`,
     /// `RollingResistanceLaw` without rolling moments for `RolFrictMat`, the shape laws for the
-    /// stiffness materials), and `NewtonIntegrator(damping, gravity)` (gravity's first `D::N`
+    /// stiffness materials, the Hertz–Mindlin functor and law for the `...Mat2` ones), and `NewtonIntegrator(damping, gravity)` (gravity's first `D::N`
     /// components are used). Errors without a material.
     pub fn use_standard_engines(&mut self, damping: Real, gravity: [Real; 3]) -> Result<(), SimError> {
-        let first = self.materials.first().ok_or_else(|| {
-            SimError::Invalid("the standard engines need a material: add one first (Scene::add_material)".into())
-        })?;
-        let law = match first.kind() {
-            MaterialKind::Frict => LawFunctor::CundallStrack,
-            MaterialKind::RolFrict => LawFunctor::RollingResistance { use_rolling_resistance: false },
-            MaterialKind::Superquadrics => LawFunctor::Superquadrics,
-            MaterialKind::PolySuperellipsoid => LawFunctor::PolySuperellipsoid,
-            MaterialKind::GjkParticle => LawFunctor::GjkParticle,
-        };
+        if self.materials.is_empty() {
+            return Err(SimError::Invalid(
+                "the standard engines need a material: add one first (Scene::add_material)".into(),
+            ));
+        }
         let mut phys: Vec<PhysFunctor> = Vec::new();
+        let mut laws: Vec<LawFunctor> = Vec::new();
         for m in &self.materials {
             let p = match m.kind() {
                 MaterialKind::Frict => PhysFunctor::Frict,
@@ -126,16 +122,34 @@ impl<D: Space> Scene<D> {
                 MaterialKind::Superquadrics => PhysFunctor::Superquadrics,
                 MaterialKind::PolySuperellipsoid => PhysFunctor::PolySuperellipsoid,
                 MaterialKind::GjkParticle => PhysFunctor::GjkParticle,
+                MaterialKind::Superquadrics2 => PhysFunctor::HertzMindlin(HertzFamily::Superquadrics, Default::default()),
+                MaterialKind::PolySuperellipsoid2 => {
+                    PhysFunctor::HertzMindlin(HertzFamily::PolySuperellipsoid, Default::default())
+                }
+                MaterialKind::GjkParticle2 => PhysFunctor::HertzMindlin(HertzFamily::GjkParticle, Default::default()),
             };
             if !phys.contains(&p) {
                 phys.push(p);
+            }
+            let law = match m.kind() {
+                MaterialKind::Frict => LawFunctor::CundallStrack,
+                MaterialKind::RolFrict => LawFunctor::RollingResistance { use_rolling_resistance: false },
+                MaterialKind::Superquadrics => LawFunctor::Superquadrics,
+                MaterialKind::PolySuperellipsoid => LawFunctor::PolySuperellipsoid,
+                MaterialKind::GjkParticle => LawFunctor::GjkParticle,
+                MaterialKind::Superquadrics2 => LawFunctor::Superquadrics2,
+                MaterialKind::PolySuperellipsoid2 => LawFunctor::PolySuperellipsoid2,
+                MaterialKind::GjkParticle2 => LawFunctor::GjkParticle2,
+            };
+            if !laws.iter().any(|l: &LawFunctor| l.is_hertz() == law.is_hertz()) {
+                laws.push(law);
             }
         }
         let bounds = ShapeKind::ALL.into_iter().map(BoundFunctor).collect();
         self.engines.clear();
         self.add_engine(Engine::ForceResetter);
         self.add_engine(Engine::Collider(InsertionSortCollider::new(bounds, -0.5)));
-        self.add_engine(Engine::InteractionLoop(InteractionLoop::new(GeomFunctor::ALL.to_vec(), phys, vec![law])));
+        self.add_engine(Engine::InteractionLoop(InteractionLoop::new(GeomFunctor::ALL.to_vec(), phys, laws)));
         self.add_engine(Engine::Newton(NewtonIntegrator::new(damping, gravity)));
         Ok(())
     }

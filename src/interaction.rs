@@ -100,6 +100,11 @@ pub struct ContactPhys<D: Space> {
     pub shear_viscous: D::V,
     /// Whether the contact slid in the last step.
     pub sliding: bool,
+    /// The Hertz–Mindlin part (`MindlinPhys`), for contacts made by a Hertz–Mindlin physics
+    /// functor; `kn`, `ks` are then this step's secant normal and tangent shear stiffnesses
+    /// (`kn·depth` is the elastic normal force for every law).
+    #[serde(default)]
+    pub hertz: Option<Box<crate::law::hertz::HertzState<D>>>,
 }
 
 impl<D: Space> ContactPhys<D> {
@@ -127,7 +132,15 @@ impl<D: Space> ContactPhys<D> {
             normal_viscous: 0.0,
             shear_viscous: D::V::zero(),
             sliding: false,
+            hertz: None,
         }
+    }
+    /// Elastic energy stored in the contact at overlap `depth`: `½ kn δ² + ½ |Fs|²/ks` for the
+    /// linear law, `(2/5) Fn δ + ½ |Fs|²/ks` for a Hertzian contact (`Fn = kn δ`).
+    pub fn elastic_energy(&self, depth: Real) -> Real {
+        let normal = if self.hertz.is_some() { 0.4 } else { 0.5 } * self.kn * depth * depth;
+        let shear = if self.ks > 0.0 { 0.5 * self.shear_force.norm2() / self.ks } else { 0.0 };
+        normal + shear
     }
 }
 

@@ -100,6 +100,10 @@ pub enum Material {
     PolySuperellipsoid(KnKsMat),
     /// `GJKParticleMat`.
     GjkParticle(KnKsMat),
+    /// `SuperquadricsMat2`, `PolySuperellipsoidMat2`, `GJKParticleMat2`: a [`KnKsMat`] whose
+    /// `young` and `poisson` are the elastic constants of the Hertz–Mindlin law (`G`, `nu` in
+    /// Python: `young = 2 G (1 + nu)`); the kind says which class.
+    Elastic(MaterialKind, KnKsMat),
 }
 
 /// Material kind tag used by the physics dispatch.
@@ -115,6 +119,12 @@ pub enum MaterialKind {
     PolySuperellipsoid,
     /// `GJKParticleMat`.
     GjkParticle,
+    /// `SuperquadricsMat2` (Hertz–Mindlin superellipsoids).
+    Superquadrics2,
+    /// `PolySuperellipsoidMat2` (Hertz–Mindlin poly-superellipsoids).
+    PolySuperellipsoid2,
+    /// `GJKParticleMat2` (Hertz–Mindlin GJK particles).
+    GjkParticle2,
 }
 
 impl MaterialKind {
@@ -126,7 +136,14 @@ impl MaterialKind {
             MaterialKind::Superquadrics => "SuperquadricsMat",
             MaterialKind::PolySuperellipsoid => "PolySuperellipsoidMat",
             MaterialKind::GjkParticle => "GJKParticleMat",
+            MaterialKind::Superquadrics2 => "SuperquadricsMat2",
+            MaterialKind::PolySuperellipsoid2 => "PolySuperellipsoidMat2",
+            MaterialKind::GjkParticle2 => "GJKParticleMat2",
         }
+    }
+    /// A material for the Hertz–Mindlin law of non-spherical shapes (`...Mat2`)?
+    pub fn is_elastic(self) -> bool {
+        matches!(self, MaterialKind::Superquadrics2 | MaterialKind::PolySuperellipsoid2 | MaterialKind::GjkParticle2)
     }
 }
 
@@ -139,6 +156,7 @@ impl Material {
             Material::Superquadrics(_) => MaterialKind::Superquadrics,
             Material::PolySuperellipsoid(_) => MaterialKind::PolySuperellipsoid,
             Material::GjkParticle(_) => MaterialKind::GjkParticle,
+            Material::Elastic(k, _) => *k,
         }
     }
     /// The FrictMat part every material here has.
@@ -146,7 +164,10 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &r.frict,
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => &k.frict,
+            Material::Superquadrics(k)
+            | Material::PolySuperellipsoid(k)
+            | Material::GjkParticle(k)
+            | Material::Elastic(_, k) => &k.frict,
         }
     }
     /// Mutable FrictMat part.
@@ -154,7 +175,10 @@ impl Material {
         match self {
             Material::Frict(f) => f,
             Material::RolFrict(r) => &mut r.frict,
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => &mut k.frict,
+            Material::Superquadrics(k)
+            | Material::PolySuperellipsoid(k)
+            | Material::GjkParticle(k)
+            | Material::Elastic(_, k) => &mut k.frict,
         }
     }
     /// Explicit stiffnesses `(Kn, Ks)` of the materials that have them.
@@ -162,9 +186,10 @@ impl Material {
         match self {
             Material::Frict(_) => None,
             Material::RolFrict(r) => Some((r.kn, r.ks)),
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => {
-                Some((k.kn, k.ks))
-            }
+            Material::Superquadrics(k)
+            | Material::PolySuperellipsoid(k)
+            | Material::GjkParticle(k)
+            | Material::Elastic(_, k) => Some((k.kn, k.ks)),
         }
     }
     /// Density \[kg/m³\].
@@ -189,6 +214,10 @@ impl Material {
             check_nonneg("Kn", kn)?;
             check_nonneg("Ks", ks)?;
         }
+        if let Material::Elastic(_, _) = self {
+            check_positive("G", f.young)?;
+            check_poisson("nu", f.poisson)?;
+        }
         if let Material::RolFrict(r) = self {
             check_nonneg("alphaKr", r.alpha_kr)?;
             check_nonneg("alphaKtw", r.alpha_ktw)?;
@@ -199,5 +228,14 @@ impl Material {
             }
         }
         Ok(())
+    }
+}
+
+/// Check a Poisson's ratio for the Hertz–Mindlin law: in [0, 0.5].
+pub fn check_poisson(name: &str, nu: Real) -> Result<(), SimError> {
+    if nu.is_finite() && (0.0..=0.5).contains(&nu) {
+        Ok(())
+    } else {
+        Err(SimError::range(name, nu, "must be in [0, 0.5] (Poisson's ratio)"))
     }
 }

@@ -438,7 +438,7 @@ impl<D: Space> Scene<D> {
     /// The energies of `O.energy`: translational and rotational kinetic energy of the dynamic
     /// bodies (`kinTrans`, `kinRot`), gravitational potential `−Σ m g·x` with the gravity of the
     /// first integrator (`gravPotential`), elastic energy stored in the contact springs
-    /// `½ kn δ² + ½ |Fs|²/ks` (`elastPotential`), and the dissipations accumulated since
+    /// `½ kn δ² + ½ |Fs|²/ks`, `(2/5) kn δ² + ½ |Fs|²/ks` for a Hertzian contact (`elastPotential`), and the dissipations accumulated since
     /// tracking started ([`EnergyTracker`]: `plastDissip`, `viscDamp`, `nonviscDamp`). With every
     /// dissipation tracked their sum stays constant (up to the time integration's error).
     pub fn energies(&self) -> Vec<(&'static str, Real)> {
@@ -452,10 +452,7 @@ impl<D: Space> Scene<D> {
         let mut el = 0.0;
         for i in &self.interactions.list {
             if let (Some(gm), Some(ph)) = (i.geom(), i.phys()) {
-                el += 0.5 * ph.kn * gm.depth * gm.depth;
-                if ph.ks > 0.0 {
-                    el += 0.5 * ph.shear_force.norm2() / ph.ks;
-                }
+                el += ph.elastic_energy(gm.depth);
             }
         }
         vec![

@@ -29,6 +29,12 @@ from ._core import (
     Ig2_Sphere_Sphere_ScGeom, Ig2_Sphere_Sphere_ScGeom6D, Ig2_Wall_Sphere_ScGeom, Ig2_Disk_Disk_ScGeom, Ig2_Wall_Disk_ScGeom,
     Ip2_FrictMat_FrictMat_FrictPhys, Ip2_RolFrictMat_RolFrictMat_RolFrictPhys,
     Law2_ScGeom_FrictPhys_CundallStrack, RollingResistanceLaw,
+    SuperquadricsMat2, PolySuperellipsoidMat2, GJKParticleMat2,
+    Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
+    Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2, Ig2_Wall_Superquadrics_SuperquadricsGeom2,
+    Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys, SuperquadricsLaw2,
+    Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys, PolySuperellipsoidLaw2,
+    Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys, GJKParticleLaw2,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
     TranslationEngine, RotationEngine, ForceEngine,
     CompressionEngine,
@@ -45,6 +51,9 @@ __version__ = _core.__version__
 #: (``PenetrationDepth``, ``contactAngle``, ``normal``, ``point1``... / ``kn``, ``ks``, ``normalForce``...).
 PolySuperellipsoidGeom = SuperquadricsGeom = GJKParticleGeom = ScGeom
 PolySuperellipsoidPhys = SuperquadricsPhys = GJKParticlePhys = FrictPhys
+#: The Hertz–Mindlin records: the same view, with ``kno``, ``kso``, ``usElastic``, ``usTotal``, ``radius``.
+MindlinPhys = SuperquadricsHertzMindlinPhys = FrictPhys
+SuperquadricsGeom2 = ScGeom
 #: ``Ig2_Facet_Sphere_ScGeom6D``: the same functor as ``Ig2_Facet_Sphere_ScGeom``.
 Ig2_Facet_Sphere_ScGeom6D = Ig2_Facet_Sphere_ScGeom
 
@@ -138,6 +147,13 @@ __all__ = [
     "Ig2_Sphere_Sphere_ScGeom", "Ig2_Sphere_Sphere_ScGeom6D", "Ig2_Wall_Sphere_ScGeom",
     "Ip2_FrictMat_FrictMat_FrictPhys", "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
+    "SuperquadricsMat2", "PolySuperellipsoidMat2", "GJKParticleMat2",
+    "Ip2_FrictMat_FrictMat_MindlinPhys", "Law2_ScGeom_MindlinPhys_Mindlin", "MindlinPhys",
+    "SuperquadricsHertzMindlinPhys", "SuperquadricsGeom2",
+    "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2", "Ig2_Wall_Superquadrics_SuperquadricsGeom2",
+    "Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys", "SuperquadricsLaw2",
+    "Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys", "PolySuperellipsoidLaw2",
+    "Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys", "GJKParticleLaw2",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
     "TranslationEngine", "RotationEngine", "ForceEngine",
     "CompressionEngine",

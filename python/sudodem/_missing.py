@@ -19,13 +19,6 @@ FEATURES = {
     "Peri3dController": "periodic cells",
     "Cell": "periodic cells",
     # contact laws
-    "SuperquadricsMat2": "Hertz-Mindlin contacts",
-    "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2": "Hertz-Mindlin contacts",
-    "Ig2_Wall_Superquadrics_SuperquadricsGeom2": "Hertz-Mindlin contacts",
-    "Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys": "Hertz-Mindlin contacts",
-    "SuperquadricsLaw2": "Hertz-Mindlin contacts",
-    "Ip2_FrictMat_FrictMat_MindlinPhys": "Hertz-Mindlin contacts",
-    "Law2_ScGeom_MindlinPhys_Mindlin": "Hertz-Mindlin contacts",
     # membranes
     "FEMdriver": "flexible FE membranes",
     "Bo1_TriElement_Aabb": "flexible FE membranes",

@@ -10,6 +10,7 @@
 //! - GJK particles (kernel + margin) with any support-map shape and facets: GJK on the kernels,
 //!   Eq. (30), EPA when the kernels overlap ([`sphero`], [`epa`]).
 
+pub mod curvature;
 mod dispatch;
 pub mod epa;
 pub mod gjk;
@@ -30,7 +31,7 @@ pub use sphere_sphere::sphere_sphere;
 pub use stats::{ContactStats, StatsSink};
 pub use wall_sphere::wall_sphere;
 
-use crate::math::{Dim, Quat, Real, Vec3, D2, D3};
+use crate::math::{Dim, Quat, Real, Vec2, Vec3, D2, D3};
 use crate::shape::{Shape2, Shape3, ShapeGeometry};
 use crate::state::State;
 use support::{Placed, Pose};
@@ -103,9 +104,22 @@ pub trait NarrowPhase<D: Dim> {
         pb: &support::Pose,
         q: &PairQuery<D>,
     ) -> (Option<Touch<D>>, Option<QueryStats>);
+    /// Relative curvatures `(A, B)`, `A ≤ B`, of the two surfaces at a contact of `a` (body 1) and
+    /// `b` with unit normal `normal` and surface points `p1`, `p2` ([`curvature`]).
+    fn relative_curvatures(a: &Self, pa: &Pose, p1: &D::V, b: &Self, pb: &Pose, p2: &D::V, normal: &D::V) -> (Real, Real);
+    /// Whether those curvatures depend on where the surfaces touch (superquadrics).
+    fn curvature_varies(a: &Self, b: &Self) -> bool;
 }
 
 impl NarrowPhase<D3> for Shape3 {
+    fn relative_curvatures(a: &Self, pa: &Pose, p1: &Vec3, b: &Self, pb: &Pose, p2: &Vec3, normal: &Vec3) -> (Real, Real) {
+        let c1 = curvature::surface_curvature(a, pa, p1);
+        let c2 = curvature::surface_curvature(b, pb, p2);
+        curvature::relative_curvatures(&c1, &c2, normal)
+    }
+    fn curvature_varies(a: &Self, b: &Self) -> bool {
+        curvature::varies(a) || curvature::varies(b)
+    }
     #[inline]
     fn needs_pose(shape: &Self) -> bool {
         Pose::needed(shape)
@@ -156,6 +170,19 @@ impl NarrowPhase<D3> for Shape3 {
 }
 
 impl NarrowPhase<D2> for Shape2 {
+    /// Disks contact as spheres of their radius (the 2D Hertz law is the 3D sphere law, see
+    /// [`crate::law::hertz`]); walls are flat.
+    fn relative_curvatures(a: &Self, _: &Pose, _: &Vec2, b: &Self, _: &Pose, _: &Vec2, _: &Vec2) -> (Real, Real) {
+        let k = |s: &Shape2| match s {
+            Shape2::Disk(d) => 1.0 / d.radius,
+            _ => 0.0,
+        };
+        let h = 0.5 * (k(a) + k(b));
+        (h, h)
+    }
+    fn curvature_varies(_: &Self, _: &Self) -> bool {
+        false
+    }
     #[inline]
     fn needs_pose(_: &Self) -> bool {
         false

@@ -8,7 +8,7 @@ use crate::contact::{Algorithm, ContactStats, NarrowPhase, NarrowPhaseSettings, 
 use crate::error::SimError;
 use crate::forces::ContactForce;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
-use crate::law::{linear, GeomFunctor, LawFunctor, PhysFunctor};
+use crate::law::{hertz, linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Linear, Real};
 use crate::parallel;
@@ -83,16 +83,22 @@ impl InteractionLoop {
     }
 
     fn phys_for(&self, a: MaterialKind, b: MaterialKind) -> Option<PhysFunctor> {
-        // The most specific functor first.
-        [
-            PhysFunctor::RolFrict,
-            PhysFunctor::PolySuperellipsoid,
-            PhysFunctor::Superquadrics,
-            PhysFunctor::GjkParticle,
-            PhysFunctor::Frict,
-        ]
-        .into_iter()
-        .find(|p| self.phys_functors.contains(p) && p.accepts(a, b))
+        // The most specific functor first (the first given on a tie).
+        let mut best: Option<PhysFunctor> = None;
+        for p in self.phys_functors.iter().filter(|p| p.accepts(a, b)) {
+            if best.is_none_or(|q| p.rank() < q.rank()) {
+                best = Some(*p);
+            }
+        }
+        best
+    }
+
+    /// The laws applied to linear and to Hertz–Mindlin contacts: the first of each kind (`None`
+    /// when the loop has none of that kind).
+    fn laws(&self) -> (Option<LawFunctor>, Option<LawFunctor>) {
+        let linear = self.law_functors.iter().copied().find(|l| !l.is_hertz());
+        let hertz = self.law_functors.iter().copied().find(|l| l.is_hertz());
+        (linear, hertz)
     }
 
     /// Forget the functor check (the functors changed).
@@ -173,7 +179,25 @@ impl InteractionLoop {
                 } else {
                     (a.1, b.1)
                 };
-                if self.phys_for(a.0, b.0).is_none() {
+                let pf = self.phys_for(a.0, b.0);
+                if let Some(pf) = pf {
+                    let (linear, hertz) = self.laws();
+                    let (need, law) = if pf.is_hertz() { (hertz, "Law2_ScGeom_MindlinPhys_Mindlin()") } else { (linear, "Law2_ScGeom_FrictPhys_CundallStrack()") };
+                    if need.is_none() && !self.law_functors.is_empty() {
+                        return Err(SimError::MissingLaw(ida, idb, format!("{law} (for the contacts {} makes)", pf.name())));
+                    }
+                    if pf.is_hertz() {
+                        for id in [ida, idb] {
+                            let f = materials[bodies[id].material].frict();
+                            let what = |n: &str| format!("{n} of the material of body #{id} (for {})", pf.name());
+                            crate::material::check_poisson(&what("poisson"), f.poisson)?;
+                            if !(f.young > 0.0) {
+                                return Err(SimError::range(&what("young"), f.young, "must be > 0 (Young's modulus)"));
+                            }
+                        }
+                    }
+                }
+                if pf.is_none() {
                     let need = if a.0 == MaterialKind::RolFrict && b.0 == MaterialKind::RolFrict {
                         "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys()"
                     } else {
@@ -210,8 +234,8 @@ impl InteractionLoop {
         let iter = scene.iter as i64;
         let bodies = &scene.bodies;
         let materials = &scene.materials;
-        let law = self.law_functors.first().copied().unwrap_or(LawFunctor::CundallStrack);
-        let rolling = law.rolling();
+        let (linear_law, hertz_law) = self.laws();
+        let rolling = [linear_law.is_some_and(|l| l.rolling()), hertz_law.is_some_and(|l| l.rolling())];
         let mut spheres = std::mem::take(&mut self.spheres);
         spheres.resize(bodies.len(), [0.0; 4]);
         parallel::for_each_mut(&mut spheres, 4096, |k, s| {
@@ -296,7 +320,7 @@ fn update_interaction<D: Space>(
     materials: &[Material],
     dt: Real,
     iter: i64,
-    rolling: bool,
+    rolling: [bool; 2],
 ) -> Option<ContactForce<D>> {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
     let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
@@ -338,16 +362,36 @@ fn update_interaction<D: Space>(
         twist_angle: 0.5 * dt * D::spin_about(&n, &(s1.ang_vel + s2.ang_vel)),
         rel_rot: (s2.ang_vel - s1.ang_vel) * dt,
     };
+    let curvatures = || {
+        <D::Shape as NarrowPhase<D>>::relative_curvatures(
+            &b1.shape,
+            pose(i.id1),
+            &t.point1,
+            &b2.shape,
+            pose(i.id2),
+            &t.point2,
+            &t.normal,
+        )
+    };
     let contact = match &mut i.contact {
         Some(c) => {
             c.geom = geom;
+            if let Some(h) = c.phys.hertz.as_deref_mut().filter(|h| h.varying) {
+                let (a, b) = curvatures();
+                h.update(a, b);
+            }
             c
         }
         None => {
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
+            let (curv, varying) = if pf.is_hertz() {
+                (curvatures(), <D::Shape as NarrowPhase<D>>::curvature_varies(&b1.shape, &b2.shape))
+            } else {
+                ((0.0, 0.0), false)
+            };
             i.contact.insert(Box::new(Contact {
-                phys: pf.make::<D>(m1, m2, t.radii, k1.is_boundary()),
+                phys: pf.make::<D>(m1, m2, t.radii, k1.is_boundary(), curv, varying),
                 geom,
                 iter_made_real: iter,
             }))
@@ -359,7 +403,11 @@ fn update_interaction<D: Space>(
         (false, true) => s2.mass,
         _ => 0.0,
     };
-    let out = linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling);
+    let out = if contact.phys.hertz.is_some() {
+        hertz::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling[1])
+    } else {
+        linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling[0])
+    };
     Some(ContactForce {
         id1: i.id1,
         id2: i.id2,

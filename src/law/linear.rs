@@ -36,11 +36,41 @@ pub fn apply<D: Space>(
     m_eff: Real,
     rolling: bool,
 ) -> LawOutput<D> {
+    let normal = NormalTerms { elastic: p.kn * g.depth, damping_stiffness: p.kn, shear_scale: 1.0 };
+    forces(g, k, p, pos1, pos2, m_eff, rolling, normal)
+}
+
+/// What a normal force–overlap relation gives the common part of the laws ([`forces`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NormalTerms {
+    /// Elastic normal force (≥ 0 when overlapping).
+    pub elastic: Real,
+    /// The stiffness of the normal viscous damping `cn = 2 βn √(m̄ k)` (the tangent stiffness).
+    pub damping_stiffness: Real,
+    /// Factor on the carried elastic shear force before the increment (1, or the decrease of the
+    /// tangential stiffness of a Hertz–Mindlin contact being unloaded).
+    pub shear_scale: Real,
+}
+
+/// The part common to the laws: normal viscous force, incremental shear force with its Coulomb
+/// cap and viscous part, torques, rolling and twisting moments. `p.kn` and `p.ks` are the
+/// current secant normal and tangent shear stiffnesses.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn forces<D: Space>(
+    g: &ContactGeom<D>,
+    k: &ContactKinematics<D>,
+    p: &mut ContactPhys<D>,
+    pos1: &D::V,
+    pos2: &D::V,
+    m_eff: Real,
+    rolling: bool,
+    normal: NormalTerms,
+) -> LawOutput<D> {
     let n = g.normal;
     // Normal: elastic + viscous, never tensile.
-    let fn_el = p.kn * g.depth;
+    let fn_el = normal.elastic;
     let vn = k.rel_vel.dot(&n);
-    let cn = if p.betan > 0.0 { 2.0 * p.betan * (m_eff * p.kn).sqrt() } else { 0.0 };
+    let cn = if p.betan > 0.0 { 2.0 * p.betan * (m_eff * normal.damping_stiffness).sqrt() } else { 0.0 };
     let mut fn_visc = -cn * vn;
     if fn_el + fn_visc < 0.0 {
         fn_visc = -fn_el;
@@ -48,7 +78,11 @@ pub fn apply<D: Space>(
     p.normal_viscous = fn_visc;
 
     // Shear: rotate the previous elastic shear force, add the increment, cap.
-    let mut fs = D::rotate_tangential(&p.shear_force, &k.prev_normal, &n, k.twist_angle) - g.shear_inc * p.ks;
+    let mut fs = D::rotate_tangential(&p.shear_force, &k.prev_normal, &n, k.twist_angle);
+    if normal.shear_scale != 1.0 {
+        fs = fs * normal.shear_scale;
+    }
+    fs = fs - g.shear_inc * p.ks;
     let max_fs = p.tan_phi * fn_el;
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;

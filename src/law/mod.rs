@@ -2,11 +2,14 @@
 //! The physics of a pair is computed once when the contact forms ([`PhysFunctor::make`]);
 //! the law ([`linear::apply`]) runs every step.
 
+pub mod elliptic;
+pub mod hertz;
 pub mod linear;
 
 use crate::contact::Algorithm;
 use crate::interaction::{ContactPhys, RollingParams};
 use crate::material::{Material, MaterialKind};
+use hertz::{HertzState, MindlinParams};
 use crate::math::Real;
 use crate::shape::ShapeKind;
 use crate::space::Space;
@@ -133,8 +136,22 @@ impl GeomFunctor {
     }
 }
 
-/// Physics functors: contact parameters from the two materials.
+/// Which shapes' Hertz–Mindlin physics functor (they differ in name and accepted materials).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HertzFamily {
+    /// `Ip2_FrictMat_FrictMat_MindlinPhys` (YADE's name; spheres, disks, and any shape with a
+    /// `FrictMat`-family material).
+    Frict,
+    /// `Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys`.
+    Superquadrics,
+    /// `Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys`.
+    PolySuperellipsoid,
+    /// `Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys`.
+    GjkParticle,
+}
+
+/// Physics functors: contact parameters from the two materials.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum PhysFunctor {
     /// `Ip2_FrictMat_FrictMat_FrictPhys`: kn = 2 E1R1 E2R2/(E1R1 + E2R2), ks likewise with E·ν.
     Frict,
@@ -149,6 +166,10 @@ pub enum PhysFunctor {
     /// `Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys`: as [`PhysFunctor::PolySuperellipsoid`]
     /// (walls and facets unmixed).
     GjkParticle,
+    /// Hertz–Mindlin (Eq. 4, [`hertz`]): elastic constants from the materials' `young` and
+    /// `poisson` (`G`, `nu` of the `...Mat2` materials), the smaller friction angle, damping and
+    /// rolling from the parameters.
+    HertzMindlin(HertzFamily, MindlinParams),
 }
 
 /// Harmonic mean 2ab/(a+b) (0 when both are 0): the stiffness of two springs in series, doubled.
@@ -170,11 +191,41 @@ impl PhysFunctor {
             PhysFunctor::Superquadrics => "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
             PhysFunctor::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
             PhysFunctor::GjkParticle => "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys",
+            PhysFunctor::HertzMindlin(f, _) => match f {
+                HertzFamily::Frict => "Ip2_FrictMat_FrictMat_MindlinPhys",
+                HertzFamily::Superquadrics => "Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys",
+                HertzFamily::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys",
+                HertzFamily::GjkParticle => "Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys",
+            },
         }
+    }
+    /// Specificity rank when several functors accept a pair of materials (lower first).
+    pub fn rank(self) -> u8 {
+        match self {
+            PhysFunctor::RolFrict => 0,
+            PhysFunctor::HertzMindlin(HertzFamily::Frict, _) => 2,
+            PhysFunctor::HertzMindlin(..) => 1,
+            PhysFunctor::PolySuperellipsoid => 3,
+            PhysFunctor::Superquadrics => 4,
+            PhysFunctor::GjkParticle => 5,
+            PhysFunctor::Frict => 6,
+        }
+    }
+    /// Is it a Hertz–Mindlin functor?
+    pub fn is_hertz(self) -> bool {
+        matches!(self, PhysFunctor::HertzMindlin(..))
     }
     /// Can it handle these two materials?
     pub fn accepts(self, a: MaterialKind, b: MaterialKind) -> bool {
         match self {
+            PhysFunctor::HertzMindlin(HertzFamily::Frict, _) => {
+                let k = |m: MaterialKind| matches!(m, MaterialKind::Frict | MaterialKind::RolFrict) || m.is_elastic();
+                k(a) && k(b)
+            }
+            PhysFunctor::HertzMindlin(..) => {
+                let k = |m: MaterialKind| m == MaterialKind::Frict || m.is_elastic();
+                k(a) && k(b) && (a.is_elastic() || b.is_elastic())
+            }
             PhysFunctor::Frict => true,
             PhysFunctor::RolFrict => a == MaterialKind::RolFrict && b == MaterialKind::RolFrict,
             PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle => {
@@ -186,11 +237,46 @@ impl PhysFunctor {
     /// Contact physics of materials `m1`, `m2` for bodies of radii `radii` (Sections 2.2–2.3:
     /// stiffnesses as harmonic means, the smaller friction angle, the larger damping ratio).
     /// `wall_first`: body 1 is a wall (used unmixed by the superquadric functors).
-    pub fn make<D: Space>(self, m1: &Material, m2: &Material, radii: [Real; 2], wall_first: bool) -> ContactPhys<D> {
+    ///
+    /// For a Hertz–Mindlin functor, `curvatures` are the relative curvatures `(A, B)` of the
+    /// contact ([`crate::contact::curvature`]) and `varying` says whether they follow the contact
+    /// point.
+    #[allow(clippy::too_many_arguments)]
+    pub fn make<D: Space>(
+        self,
+        m1: &Material,
+        m2: &Material,
+        radii: [Real; 2],
+        wall_first: bool,
+        curvatures: (Real, Real),
+        varying: bool,
+    ) -> ContactPhys<D> {
         let (f1, f2) = (m1.frict(), m2.frict());
         let tan_phi = f1.friction_angle.min(f2.friction_angle).tan();
         let betan = f1.betan.max(f2.betan);
         let betas = f1.betas.max(f2.betas);
+        if let PhysFunctor::HertzMindlin(_, mp) = self {
+            let el = elliptic::PairElasticity::new(f1.young, f1.poisson, f2.young, f2.poisson);
+            let c = hertz::coefficients(&el, curvatures.0, curvatures.1, None);
+            let r_mean = if wall_first { radii[1] } else { 0.5 * (radii[0] + radii[1]) };
+            let rolling = (mp.krot > 0.0 || mp.ktwist > 0.0).then(|| RollingParams {
+                kr: mp.krot,
+                ktw: mp.ktwist,
+                roll_cap: (mp.eta > 0.0).then(|| mp.eta * r_mean),
+                twist_cap: Real::MAX,
+            });
+            let mut p = ContactPhys::new(
+                0.0,
+                0.0,
+                tan_phi,
+                mp.betan.unwrap_or(betan),
+                mp.betas.unwrap_or(betas),
+                rolling,
+                radii,
+            );
+            p.hertz = Some(Box::new(HertzState::new(el, c, varying)));
+            return p;
+        }
         if matches!(self, PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle) {
             let ((kn1, ks1), (kn2, ks2)) = (m1.stiffness().unwrap_or((0.0, 0.0)), m2.stiffness().unwrap_or((0.0, 0.0)));
             return if wall_first {
@@ -244,6 +330,18 @@ pub enum LawFunctor {
     PolySuperellipsoid,
     /// `GJKParticleLaw`: the same law for GJK particles.
     GjkParticle,
+    /// `Law2_ScGeom_MindlinPhys_Mindlin`: the Hertz–Mindlin law ([`hertz`]); with
+    /// `include_moment`, the rolling and twisting moments of `krot`, `ktwist`.
+    Mindlin {
+        /// Apply the rolling/twisting moments (`includeMoment`).
+        include_moment: bool,
+    },
+    /// `SuperquadricsLaw2`: the Hertz–Mindlin law on the superellipsoid contact geometry.
+    Superquadrics2,
+    /// `PolySuperellipsoidLaw2`: the same for poly-superellipsoids.
+    PolySuperellipsoid2,
+    /// `GJKParticleLaw2`: the same for GJK particles.
+    GjkParticle2,
 }
 
 impl LawFunctor {
@@ -255,10 +353,27 @@ impl LawFunctor {
             LawFunctor::Superquadrics => "SuperquadricsLaw",
             LawFunctor::PolySuperellipsoid => "PolySuperellipsoidLaw",
             LawFunctor::GjkParticle => "GJKParticleLaw",
+            LawFunctor::Mindlin { .. } => "Law2_ScGeom_MindlinPhys_Mindlin",
+            LawFunctor::Superquadrics2 => "SuperquadricsLaw2",
+            LawFunctor::PolySuperellipsoid2 => "PolySuperellipsoidLaw2",
+            LawFunctor::GjkParticle2 => "GJKParticleLaw2",
         }
     }
     /// Whether the rolling/twisting moments are applied.
     pub fn rolling(self) -> bool {
-        matches!(self, LawFunctor::RollingResistance { use_rolling_resistance: true })
+        matches!(
+            self,
+            LawFunctor::RollingResistance { use_rolling_resistance: true } | LawFunctor::Mindlin { include_moment: true }
+        )
+    }
+    /// Is it a Hertz–Mindlin law (for contacts made by a Hertz–Mindlin physics functor)?
+    pub fn is_hertz(self) -> bool {
+        matches!(
+            self,
+            LawFunctor::Mindlin { .. }
+                | LawFunctor::Superquadrics2
+                | LawFunctor::PolySuperellipsoid2
+                | LawFunctor::GjkParticle2
+        )
     }
 }

@@ -5,7 +5,8 @@ use super::handle::SceneHandle;
 use super::values::{extract_arr, finite, type_name, Vector2, Vector3};
 use crate::collider::BoundFunctor as RBound;
 use crate::engine::{Engine, EngineSlot, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PeriodicSchedule};
-use crate::law::{GeomFunctor as RGeom, LawFunctor as RLaw, PhysFunctor as RPhys};
+use crate::law::hertz::MindlinParams;
+use crate::law::{GeomFunctor as RGeom, HertzFamily, LawFunctor as RLaw, PhysFunctor as RPhys};
 use crate::shape::ShapeKind;
 #[allow(unused_imports)]
 use crate::shape::{ShapeGeometry, Solid};
@@ -353,6 +354,253 @@ iterative_geom_class!(
     "`Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom(algorithm='hybrid')`: \
      poly-superellipsoids with poly-superellipsoids, superellipsoids or spheres."
 );
+
+functor_class!(
+    Ig2WallSuperquadrics2,
+    "Ig2_Wall_Superquadrics_SuperquadricsGeom2",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallSuperquadrics) },
+    []
+);
+iterative_geom_class!(
+    Ig2Superquadrics2,
+    "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2",
+    Superquadrics,
+    "`Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2(algorithm='hybrid')`: SudoDEM's geometry \
+     functor for the Hertz–Mindlin superellipsoids; the same contact detection as \
+     `Ig2_Superquadrics_Superquadrics_SuperquadricsGeom` (every geometry functor gives the Hertz–Mindlin \
+     law the surfaces' curvatures at the contact)."
+);
+functor_class!(
+    SuperquadricsLaw2Py,
+    "SuperquadricsLaw2",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::Superquadrics2) },
+    ["traceEnergy"]
+);
+functor_class!(
+    PolySuperellipsoidLaw2Py,
+    "PolySuperellipsoidLaw2",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::PolySuperellipsoid2) },
+    ["traceEnergy"]
+);
+functor_class!(
+    GjkParticleLaw2Py,
+    "GJKParticleLaw2",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::GjkParticle2) },
+    ["traceEnergy"]
+);
+
+/// Parse the keywords of a Hertz–Mindlin physics functor (see [`Ip2Mindlin`]).
+fn mindlin_params(class: &str, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(MindlinParams, [Option<f64>; 2], String)> {
+    use crate::law::hertz::damping_ratio_for_restitution;
+    let mut p = MindlinParams::default();
+    let mut rest = [None, None];
+    let mut label = String::new();
+    let Some(kw) = kwargs else { return Ok((p, rest, label)) };
+    let ratio = |name: &str, x: f64| -> PyResult<f64> {
+        if x.is_finite() && (0.0..1.0).contains(&x) {
+            Ok(x)
+        } else {
+            Err(PyValueError::new_err(format!("{class}: {name} = {x} is out of range: must be in [0, 1) (damping ratio)")))
+        }
+    };
+    for (k, v) in kw.iter() {
+        let name: String = k.extract()?;
+        if name == "label" {
+            label = v
+                .extract()
+                .map_err(|_| PyTypeError::new_err(format!("label must be a string, got {}", type_name(&v))))?;
+            super::omega::check_label(kw.py(), &label)?;
+            continue;
+        }
+        if v.is_none() {
+            continue;
+        }
+        let x = super::values::arg_f64(&v, &name)?;
+        match name.as_str() {
+            "en" | "es" => {
+                if !(x.is_finite() && x > 0.0 && x <= 1.0) {
+                    return Err(PyValueError::new_err(format!(
+                        "{class}: {name} = {x} is out of range: must be in (0, 1] (coefficient of restitution)"
+                    )));
+                }
+                rest[usize::from(name == "es")] = Some(x);
+                let b = Some(damping_ratio_for_restitution(x));
+                if name == "en" {
+                    p.betan = b;
+                } else {
+                    p.betas = b;
+                }
+            }
+            "betan" if rest[0].is_none() => p.betan = Some(ratio("betan", x)?),
+            "betas" if rest[1].is_none() => p.betas = Some(ratio("betas", x)?),
+            "betan" | "betas" => {}
+            "krot" | "ktwist" | "eta" => {
+                if !(x.is_finite() && x >= 0.0) {
+                    return Err(PyValueError::new_err(format!("{class}: {name} = {x} is out of range: must be >= 0")));
+                }
+                match name.as_str() {
+                    "krot" => p.krot = x,
+                    "ktwist" => p.ktwist = x,
+                    _ => p.eta = x,
+                }
+            }
+            "gamma" => {
+                if x != 0.0 {
+                    return Err(PyValueError::new_err(format!(
+                        "{class}: gamma = {x} (adhesion) is not supported yet (only 0)"
+                    )));
+                }
+            }
+            _ => return Err(PyTypeError::new_err(format!(
+                "{class}() got an unexpected keyword argument '{name}' (allowed: en, es, betan, betas, krot, ktwist, eta, gamma, label)"
+            ))),
+        }
+    }
+    Ok((p, rest, label))
+}
+
+/// Hertz–Mindlin physics functors (Eq. 4): `en`/`es` (coefficients of restitution, mapped to
+/// the damping ratios exactly for the Hertzian law) or `betan`/`betas` (damping ratios; default:
+/// the materials'), `krot`, `ktwist` (rolling and twisting stiffnesses, N·m/rad, used with
+/// `includeMoment=True`), `eta` (rolling cap `eta·R̄·Fn`, 0 = none).
+macro_rules! mindlin_class {
+    ($rs:ident, $pyname:literal, $family:ident, $doc:literal) => {
+        #[doc = $doc]
+        #[pyclass(name = $pyname, module = "sudodem._core", extends = PyPhysFunctor)]
+        pub struct $rs {
+            params: MindlinParams,
+            restitution: [Option<f64>; 2],
+        }
+        #[pymethods]
+        impl $rs {
+            #[new]
+            #[pyo3(signature = (**kwargs))]
+            fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+                let (params, restitution, label) = mindlin_params($pyname, kwargs)?;
+                Ok(PyClassInitializer::from(PyFunctor { label: Mutex::new(label) })
+                    .add_subclass(PyPhysFunctor { f: RPhys::HertzMindlin(HertzFamily::$family, params) })
+                    .add_subclass($rs { params, restitution }))
+            }
+            /// Normal coefficient of restitution (None: damping from `betan`).
+            #[getter]
+            fn en(&self) -> Option<f64> {
+                self.restitution[0]
+            }
+            /// Tangential coefficient of restitution (None: damping from `betas`).
+            #[getter]
+            fn es(&self) -> Option<f64> {
+                self.restitution[1]
+            }
+            /// Normal damping ratio (from `en` when given; None: the materials').
+            #[getter]
+            fn betan(&self) -> Option<f64> {
+                self.params.betan
+            }
+            /// Tangential damping ratio (from `es` when given; None: the materials').
+            #[getter]
+            fn betas(&self) -> Option<f64> {
+                self.params.betas
+            }
+            /// Rolling stiffness \[N·m/rad\].
+            #[getter]
+            fn krot(&self) -> f64 {
+                self.params.krot
+            }
+            /// Twisting stiffness \[N·m/rad\].
+            #[getter]
+            fn ktwist(&self) -> f64 {
+                self.params.ktwist
+            }
+            /// Rolling moment cap factor.
+            #[getter]
+            fn eta(&self) -> f64 {
+                self.params.eta
+            }
+        }
+    };
+}
+mindlin_class!(
+    Ip2Mindlin,
+    "Ip2_FrictMat_FrictMat_MindlinPhys",
+    Frict,
+    "`Ip2_FrictMat_FrictMat_MindlinPhys(en=None, es=None, betan=None, betas=None, krot=0, ktwist=0, eta=0)`: \
+     Hertz–Mindlin contacts of `FrictMat` bodies (`young`, `poisson` = Young's modulus and Poisson's ratio)."
+);
+mindlin_class!(
+    Ip2SuperquadricsHertz,
+    "Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys",
+    Superquadrics,
+    "`Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys()`: elliptical Hertz–Mindlin contacts \
+     (Eq. 4) of `SuperquadricsMat2` bodies; damping from the materials' `betan`, `betas` unless given."
+);
+mindlin_class!(
+    Ip2PolySuperellipsoidHertz,
+    "Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys",
+    PolySuperellipsoid,
+    "`Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys()`: as the superellipsoid \
+     functor, for `PolySuperellipsoidMat2` bodies."
+);
+mindlin_class!(
+    Ip2GjkParticleHertz,
+    "Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys",
+    GjkParticle,
+    "`Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys()`: Hertz–Mindlin contacts of \
+     `GJKParticleMat2` bodies on their rounded margins."
+);
+
+/// `Law2_ScGeom_MindlinPhys_Mindlin(includeMoment=False, calcEnergy=False, neverErase=False,
+/// preventGranularRatcheting=True)`: the Hertz–Mindlin law; `includeMoment` applies the rolling
+/// and twisting moments of `krot`, `ktwist`.
+#[pyclass(name = "Law2_ScGeom_MindlinPhys_Mindlin", module = "sudodem._core", extends = PyLawFunctor)]
+pub struct Law2Mindlin;
+
+#[pymethods]
+impl Law2Mindlin {
+    #[new]
+    #[pyo3(signature = (includeMoment = None, **kwargs))]
+    #[allow(non_snake_case)]
+    fn new(
+        includeMoment: Option<&Bound<'_, PyAny>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let include_moment = match includeMoment {
+            Some(v) => super::values::arg_bool(v, "includeMoment")?,
+            None => false,
+        };
+        if let Some(kw) = kwargs {
+            if let Some(v) = kw.get_item("includeAdhesion")? {
+                if super::values::arg_bool(&v, "includeAdhesion")? {
+                    return Err(PyValueError::new_err(
+                        "Law2_ScGeom_MindlinPhys_Mindlin: includeAdhesion=True is not supported yet (only False)",
+                    ));
+                }
+            }
+        }
+        let label = label_from(
+            kwargs,
+            "Law2_ScGeom_MindlinPhys_Mindlin",
+            &["calcEnergy", "neverErase", "preventGranularRatcheting", "includeAdhesion", "traceEnergy"],
+        )?;
+        Ok(PyClassInitializer::from(PyFunctor { label: Mutex::new(label) })
+            .add_subclass(PyLawFunctor { f: Mutex::new(RLaw::Mindlin { include_moment }) })
+            .add_subclass(Law2Mindlin))
+    }
+    /// Apply the rolling and twisting moments.
+    #[getter]
+    #[allow(non_snake_case)]
+    fn includeMoment(slf: PyRef<'_, Self>) -> bool {
+        slf.as_super().f.lock().unwrap().rolling()
+    }
+    #[setter]
+    #[allow(non_snake_case)]
+    fn set_includeMoment(slf: PyRef<'_, Self>, v: bool) {
+        *slf.as_super().f.lock().unwrap() = RLaw::Mindlin { include_moment: v };
+    }
+}
 
 /// `RollingResistanceLaw(use_rolling_resistance=True)`: the linear law plus, when enabled, the
 /// rolling and twisting resistance of Eq. (5) (needs `RolFrictMat` / `Ip2_RolFrictMat_...`).

@@ -2,7 +2,7 @@
 //! constructors and attributes named as in SudoDEM.
 
 use super::handle::{sim_err, SceneHandle};
-use crate::material::{FrictMat, KnKsMat, Material, RolFrictMat};
+use crate::material::{FrictMat, KnKsMat, Material, MaterialKind, RolFrictMat};
 #[allow(unused_imports)]
 use crate::shape::{ShapeGeometry, Solid};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
@@ -37,18 +37,44 @@ pub struct PyRolFrictMat;
 
 /// `SuperquadricsMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
 /// linear contact stiffnesses for superellipsoids (Eq. 3).
-#[pyclass(name = "SuperquadricsMat", module = "sudodem._core", extends = PyMaterial)]
+#[pyclass(name = "SuperquadricsMat", module = "sudodem._core", extends = PyMaterial, subclass)]
 pub struct PySuperquadricsMat;
 
 /// `PolySuperellipsoidMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
 /// linear contact stiffnesses for poly-superellipsoids (Eq. 3).
-#[pyclass(name = "PolySuperellipsoidMat", module = "sudodem._core", extends = PyMaterial)]
+#[pyclass(name = "PolySuperellipsoidMat", module = "sudodem._core", extends = PyMaterial, subclass)]
 pub struct PyPolySuperellipsoidMat;
 
 /// `GJKParticleMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
 /// linear contact stiffnesses for GJK particles (polyhedra, cones, cylinders, cuboids).
-#[pyclass(name = "GJKParticleMat", module = "sudodem._core", extends = PyMaterial)]
+#[pyclass(name = "GJKParticleMat", module = "sudodem._core", extends = PyMaterial, subclass)]
 pub struct PyGjkParticleMat;
+
+/// `SuperquadricsMat2(G=29e9, nu=0.15, Kn, Ks, frictionAngle, betan, betas, density, label)`:
+/// shear modulus and Poisson's ratio for the Hertz–Mindlin law of superellipsoids
+/// (`Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys`, Eq. 4).
+#[pyclass(name = "SuperquadricsMat2", module = "sudodem._core", extends = PySuperquadricsMat)]
+pub struct PySuperquadricsMat2;
+
+/// `PolySuperellipsoidMat2(G=29e9, nu=0.15, ...)`: as `SuperquadricsMat2`, for poly-superellipsoids
+/// (`Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys`).
+#[pyclass(name = "PolySuperellipsoidMat2", module = "sudodem._core", extends = PyPolySuperellipsoidMat)]
+pub struct PyPolySuperellipsoidMat2;
+
+/// `GJKParticleMat2(G=29e9, nu=0.15, ...)`: as `SuperquadricsMat2`, for GJK particles
+/// (`Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys`: Hertz on the rounded margin).
+#[pyclass(name = "GJKParticleMat2", module = "sudodem._core", extends = PyGjkParticleMat)]
+pub struct PyGjkParticleMat2;
+
+const ELASTIC_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "betas", "G", "nu"];
+
+/// SudoDEM's defaults of the `...Mat2` materials: G = 29 GPa, ν = 0.15.
+fn elastic_default(kind: MaterialKind) -> Material {
+    let mut k = KnKsMat::default();
+    k.frict.poisson = 0.15;
+    k.frict.young = 2.0 * 29e9 * 1.15;
+    Material::Elastic(kind, k)
+}
 
 const FRICT_ATTRS: &[&str] = &["young", "poisson", "frictionAngle", "density", "betan", "betas"];
 const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
@@ -60,11 +86,22 @@ fn attrs_of(m: &Material) -> Vec<&'static str> {
         Material::Frict(_) => FRICT_ATTRS.to_vec(),
         Material::RolFrict(_) => FRICT_ATTRS.iter().chain(ROL_ATTRS).copied().collect(),
         Material::Superquadrics(_) | Material::PolySuperellipsoid(_) | Material::GjkParticle(_) => KNKS_ATTRS.to_vec(),
+        Material::Elastic(..) => ELASTIC_ATTRS.to_vec(),
     }
 }
 
 fn get_f(m: &Material, name: &str) -> Option<f64> {
     let f = m.frict();
+    if let Material::Elastic(_, k) = m {
+        match name {
+            "G" => return Some(f.young / (2.0 * (1.0 + f.poisson))),
+            "nu" => return Some(f.poisson),
+            "Kn" => return Some(k.kn),
+            "Ks" => return Some(k.ks),
+            "young" | "poisson" => return None,
+            _ => {}
+        }
+    }
     let v = match name {
         "young" => f.young,
         "poisson" => f.poisson,
@@ -94,6 +131,30 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
 }
 
 fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
+    if let Material::Elastic(_, k) = m {
+        let f = &mut k.frict;
+        match name {
+            "G" => f.young = 2.0 * v * (1.0 + f.poisson),
+            "nu" => {
+                let g = f.young / (2.0 * (1.0 + f.poisson));
+                f.poisson = v;
+                f.young = 2.0 * g * (1.0 + v);
+            }
+            "Kn" => k.kn = v,
+            "Ks" => k.ks = v,
+            "young" | "poisson" => return false,
+            _ => {
+                return match name {
+                    "frictionAngle" => { f.friction_angle = v; true }
+                    "density" => { f.density = v; true }
+                    "betan" => { f.betan = v; true }
+                    "betas" => { f.betas = v; true }
+                    _ => false,
+                }
+            }
+        }
+        return true;
+    }
     if let Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) = m {
         match name {
             "Kn" => k.kn = v,
@@ -151,7 +212,13 @@ fn from_kwargs(mut m: Material, kwargs: Option<&Bound<'_, PyDict>>, class: &str)
                 continue;
             }
             if matches!(name.as_str(), "IsSplitable" | "strength")
-                && matches!(m, Material::Superquadrics(_) | Material::PolySuperellipsoid(_) | Material::GjkParticle(_))
+                && matches!(
+                    m,
+                    Material::Superquadrics(_)
+                        | Material::PolySuperellipsoid(_)
+                        | Material::GjkParticle(_)
+                        | Material::Elastic(..)
+                )
             {
                 continue; // accepted for SudoDEM scripts; unused there too
             }
@@ -226,6 +293,25 @@ impl PyGjkParticleMat {
     }
 }
 
+macro_rules! elastic_material {
+    ($rs:ident, $base:ident, $kind:ident, $name:literal) => {
+        #[pymethods]
+        impl $rs {
+            #[new]
+            #[pyo3(signature = (**kwargs))]
+            fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+                let (m, label) = from_kwargs(elastic_default(MaterialKind::$kind), kwargs, $name)?;
+                Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+                    .add_subclass($base)
+                    .add_subclass($rs))
+            }
+        }
+    };
+}
+elastic_material!(PySuperquadricsMat2, PySuperquadricsMat, Superquadrics2, "SuperquadricsMat2");
+elastic_material!(PyPolySuperellipsoidMat2, PyPolySuperellipsoidMat, PolySuperellipsoid2, "PolySuperellipsoidMat2");
+elastic_material!(PyGjkParticleMat2, PyGjkParticleMat, GjkParticle2, "GJKParticleMat2");
+
 impl PyMaterial {
     /// Run `f` on the material data (locking the scene for attached materials).
     pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut Material, &mut String) -> PyResult<R>) -> PyResult<R> {
@@ -265,6 +351,19 @@ impl PyMaterial {
             }
             Material::GjkParticle(_) => {
                 Py::new(py, PyClassInitializer::from(base).add_subclass(PyGjkParticleMat))?.into_any()
+            }
+            Material::Elastic(k, _) => {
+                let b = PyClassInitializer::from(base);
+                match k {
+                    MaterialKind::PolySuperellipsoid2 => {
+                        Py::new(py, b.add_subclass(PyPolySuperellipsoidMat).add_subclass(PyPolySuperellipsoidMat2))?
+                            .into_any()
+                    }
+                    MaterialKind::GjkParticle2 => {
+                        Py::new(py, b.add_subclass(PyGjkParticleMat).add_subclass(PyGjkParticleMat2))?.into_any()
+                    }
+                    _ => Py::new(py, b.add_subclass(PySuperquadricsMat).add_subclass(PySuperquadricsMat2))?.into_any(),
+                }
             }
         })
     }

@@ -50,6 +50,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<material::PySuperquadricsMat>()?;
     m.add_class::<material::PyPolySuperellipsoidMat>()?;
     m.add_class::<material::PyGjkParticleMat>()?;
+    m.add_class::<material::PySuperquadricsMat2>()?;
+    m.add_class::<material::PyPolySuperellipsoidMat2>()?;
+    m.add_class::<material::PyGjkParticleMat2>()?;
     m.add_class::<superquadrics::PySuperquadrics>()?;
     m.add_class::<superquadrics::PyPolySuperellipsoid>()?;
     m.add_class::<superquadrics::PyContactGeometry>()?;
@@ -93,6 +96,16 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Ip2Frict>()?;
     m.add_class::<Ip2RolFrict>()?;
     m.add_class::<Law2CundallStrack>()?;
+    m.add_class::<Ig2WallSuperquadrics2>()?;
+    m.add_class::<Ig2Superquadrics2>()?;
+    m.add_class::<SuperquadricsLaw2Py>()?;
+    m.add_class::<PolySuperellipsoidLaw2Py>()?;
+    m.add_class::<GjkParticleLaw2Py>()?;
+    m.add_class::<Ip2Mindlin>()?;
+    m.add_class::<Ip2SuperquadricsHertz>()?;
+    m.add_class::<Ip2PolySuperellipsoidHertz>()?;
+    m.add_class::<Ip2GjkParticleHertz>()?;
+    m.add_class::<Law2Mindlin>()?;
     m.add_class::<RollingResistanceLawPy>()?;
     m.add_class::<PyEngine>()?;
     m.add_class::<PyForceResetter>()?;

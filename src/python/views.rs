@@ -130,6 +130,12 @@ const PHYS_ATTRS: &[&str] = &[
     "moment_twist",
     "kr",
     "ktw",
+    "isSliding",
+    "kno",
+    "kso",
+    "usElastic",
+    "usTotal",
+    "radius",
 ];
 
 fn geom_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
@@ -157,7 +163,24 @@ fn geom_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: 
 fn phys_get<D: DimPy>(py: Python<'_>, c: &crate::interaction::Contact<D>, name: &str) -> PyResult<Option<Py<PyAny>>> {
     let p = &c.phys;
     let f = |x: f64| -> PyResult<Py<PyAny>> { Ok(x.into_pyobject(py)?.into_any().unbind()) };
+    if let Some(h) = p.hertz.as_deref() {
+        // MindlinPhys: kn is the tangent stiffness dFn/dδ = 1.5 kno √δ (YADE's), ks Mindlin's.
+        match name {
+            "kn" => return Ok(Some(f(1.5 * p.kn)?)),
+            "kno" => return Ok(Some(f(h.kno)?)),
+            "kso" => return Ok(Some(f(h.kso)?)),
+            "usTotal" => return Ok(Some(D::v_to_py(py, &h.us_total)?)),
+            "usElastic" => {
+                let u = if p.ks > 0.0 { p.shear_force * (-1.0 / p.ks) } else { <D::V as crate::math::Linear>::zero() };
+                return Ok(Some(D::v_to_py(py, &u)?));
+            }
+            // The radius of the sphere pair with the same normal coefficient: kno = (4/3) E* √R*.
+            "radius" => return Ok(Some(f((0.75 * h.kno / h.elastic.e_star).powi(2))?)),
+            _ => {}
+        }
+    }
     Ok(Some(match name {
+        "isSliding" => p.sliding.into_pyobject(py)?.to_owned().into_any().unbind(),
         "kn" => f(p.kn)?,
         "ks" => f(p.ks)?,
         "tangensOfFrictionAngle" => f(p.tan_phi)?,

@@ -8,6 +8,7 @@ from .._core import (
     Bo1_Disk_Aabb, Bo1_Wall_Aabb, Ig2_Disk_Disk_ScGeom, Ig2_Wall_Disk_ScGeom,
     Ip2_FrictMat_FrictMat_FrictPhys, Ip2_RolFrictMat_RolFrictMat_RolFrictPhys,
     Law2_ScGeom_FrictPhys_CundallStrack, RollingResistanceLaw,
+    Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
     TranslationEngine, RotationEngine, ForceEngine,
     HarmonicMotionEngine, HarmonicRotationEngine, HelixEngine, CombinedKinematicEngine, StepDisplacer,
@@ -20,6 +21,8 @@ from ..minieigen import Vector6, Vector2i, Vector3i, Vector6i, Matrix2, Matrix3,
 
 #: The 2D simulation.
 O = Omega(2)
+#: The Hertz–Mindlin record (the same view as FrictPhys, with kno, kso, usElastic, usTotal, radius).
+MindlinPhys = FrictPhys
 
 from . import utils  # noqa: E402
 from .utils import disk, wall, unbalancedForce, kineticEnergy, defaultMaterial, setContactFriction, calm, PWaveTimeStep  # noqa: E402
@@ -41,6 +44,7 @@ __all__ = [
     "Bo1_Disk_Aabb", "Bo1_Wall_Aabb", "Ig2_Disk_Disk_ScGeom", "Ig2_Wall_Disk_ScGeom",
     "Ip2_FrictMat_FrictMat_FrictPhys", "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
+    "Ip2_FrictMat_FrictMat_MindlinPhys", "Law2_ScGeom_MindlinPhys_Mindlin", "MindlinPhys",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
     "TranslationEngine", "RotationEngine", "ForceEngine",
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
