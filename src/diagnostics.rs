@@ -22,7 +22,9 @@ fn pow_half(x: Real) -> Real {
 /// * for a material with explicit stiffness `Kn` (`RolFrictMat`, `SuperquadricsMat`,
 ///   `PolySuperellipsoidMat`, `GJKParticleMat`): `sqrt(m / Kn)`, the period scale of the body's
 ///   mass on a spring of the material's stiffness;
-/// * for a material given by Young's modulus `E` (`FrictMat`): the P-wave estimate
+/// * for a material given by Young's modulus `E` (`FrictMat`, and the Hertz–Mindlin materials
+///   `SuperquadricsMat2`, `PolySuperellipsoidMat2`, `GJKParticleMat2`, whose `Kn` the law does not
+///   use): the P-wave estimate
 ///   `r · sqrt(ρ / E)`, the time a compression wave takes to cross the radius `r`, with `r` the
 ///   shape's equivalent radius ([`ShapeGeometry::equivalent_radius`]: the radius of a sphere or
 ///   disk; of the sphere of equal volume for a superellipsoid, poly-superellipsoid or GJK
@@ -36,13 +38,42 @@ pub fn body_critical_time_step<D: Space>(b: &Body<D>, m: &Material) -> Option<Re
         return None;
     }
     let r = b.shape.equivalent_radius()?;
-    match m.stiffness() {
+    match linear_stiffness(m) {
         Some((kn, _)) => (kn > 0.0).then(|| pow_half(b.state.mass / kn)),
         None => {
             let f = m.frict();
             (f.young > 0.0).then(|| r * pow_half(f.density / f.young))
         }
     }
+}
+
+/// The explicit stiffnesses of a material whose contacts use them (not the Hertz–Mindlin
+/// `...Mat2` materials, whose contacts follow `G` and `nu`).
+fn linear_stiffness(m: &Material) -> Option<(Real, Real)> {
+    if m.kind().is_elastic() {
+        None
+    } else {
+        m.stiffness()
+    }
+}
+
+/// The Rayleigh-wave time step estimate of one body (for Hertz–Mindlin contacts, Li et al.,
+/// *Powder Technol.* 2005): `π r √(ρ/G) / (0.1631 ν + 0.8766)`, the time a Rayleigh wave takes to
+/// travel half the circumference, with `G = E/(2(1 + ν))` from the material's `young` and
+/// `poisson` and `r` the (equivalent) radius. `None` as [`body_critical_time_step`], and for a
+/// material without a Young's modulus.
+pub fn body_rayleigh_time_step<D: Space>(b: &Body<D>, m: &Material) -> Option<Real> {
+    let massive = !b.erased && b.dynamic && b.state.mass > 0.0;
+    if !massive {
+        return None;
+    }
+    let r = b.shape.equivalent_radius()?;
+    let f = m.frict();
+    if !(f.young > 0.0) {
+        return None;
+    }
+    let g = f.young / (2.0 * (1.0 + f.poisson));
+    Some(std::f64::consts::PI * r * (f.density / g).sqrt() / (0.1631 * f.poisson + 0.8766))
 }
 
 /// The stability bound `sqrt(m / k)` of one body: its mass `m` on a spring of its material's
@@ -58,7 +89,7 @@ pub fn body_critical_time_step<D: Space>(b: &Body<D>, m: &Material) -> Option<Re
 /// `ω = sqrt(2k/m)`, i.e. `dt < 1.41 sqrt(m/k)`: a time step above the bound is close to that.
 pub fn body_stability_bound<D: Space>(b: &Body<D>, m: &Material) -> Option<Real> {
     let t = body_critical_time_step(b, m)?;
-    Some(match m.stiffness() {
+    Some(match linear_stiffness(m) {
         Some(_) => t,
         None => {
             let r = b.shape.equivalent_radius()?;

@@ -499,6 +499,13 @@ impl<D: Space> Scene<D> {
         self.smallest_per_body(crate::diagnostics::body_critical_time_step)
     }
 
+    /// The smallest Rayleigh-wave time step estimate of the dynamic bodies
+    /// ([`crate::diagnostics::body_rayleigh_time_step`]) and the body that gives it (`None` when no
+    /// body has a Young's modulus material).
+    pub fn rayleigh_time_step(&self) -> Option<(Real, usize)> {
+        self.smallest_per_body(crate::diagnostics::body_rayleigh_time_step)
+    }
+
     /// A warning when the time step is above the stability bound `sqrt(m / k)` of a body (its
     /// mass on a spring of its material's contact stiffness): the critical time step estimate
     /// of [`Scene::critical_time_step`] expressed with the body's mass, see

@@ -49,6 +49,34 @@ def PWaveTimeStep(O):
     return float("inf") if r is None else r[0]
 
 
+def RayleighWaveTimeStep(O):
+    """Rayleigh-wave time step estimate of the scene (for Hertz–Mindlin contacts): the smallest
+    over the dynamic bodies of π r sqrt(ρ/G) / (0.1631 ν + 0.8766), with G = E/(2(1+ν)) from the
+    body material's ``young`` and ``poisson`` (``G`` and ``nu`` of the ``...Mat2`` materials) and r
+    the radius (equivalent radius of non-spherical shapes); inf when no body has a Young's
+    modulus material. A fraction of it (e.g. 0.2–0.3) is the usual Hertzian time step."""
+    from . import _core
+    r = _core._rayleigh_time_step(O.dim)
+    return float("inf") if r is None else r[0]
+
+
+def SpherePWaveTimeStep(radius, density, young):
+    """P-wave time step of a sphere: ``radius * sqrt(density / young)``."""
+    import math
+    vals = {}
+    for name, v in (("radius", radius), ("density", density), ("young", young)):
+        if isinstance(v, bool):
+            raise TypeError(f"{name} must be a number, got bool")
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            raise TypeError(f"{name} must be a number, got {type(v).__name__}") from None
+        if not (math.isfinite(x) and x > 0):
+            raise ValueError(f"{name} = {v} is out of range: must be a finite number > 0")
+        vals[name] = x
+    return vals["radius"] * math.sqrt(vals["density"] / vals["young"])
+
+
 def setContactFriction(O, angleRad):
     """SudoDEM/YADE's ``utils.setContactFriction(angleRad)``: set ``frictionAngle`` of the
     materials of dynamic bodies to ``angleRad`` and give every existing contact the friction

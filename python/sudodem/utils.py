@@ -5,7 +5,7 @@ from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them 
 from ._common import defaultMaterial, randomColor, resolve_material
 from . import _args as _a
 
-__all__ = ["sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep",
+__all__ = ["sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep",
            "aabbExtrema", "voxelPorosity", "facet", "setContactFriction", "calm", "getStress", "fabricTensor",
            "avgNumInteractions", "getMeanCN", "porosity", "voidRatio", "normalShearStressTensors", "bodyStressTensors",
            "sumForces", "sumTorques", "forcesOnPlane", "forcesOnCoordPlane", "momentum", "angularMomentum", "psd",
@@ -85,6 +85,19 @@ def PWaveTimeStep():
     """Estimate of the critical time step of the scene."""
     from ._common import PWaveTimeStep as _p
     return _p(_O())
+
+
+def RayleighWaveTimeStep():
+    """Rayleigh-wave time step estimate of the scene (Hertz–Mindlin contacts; see
+    :func:`sudodem._common.RayleighWaveTimeStep`)."""
+    from ._common import RayleighWaveTimeStep as _r
+    return _r(_O())
+
+
+def SpherePWaveTimeStep(radius, density, young):
+    """P-wave time step ``radius * sqrt(density / young)`` of a sphere."""
+    from ._common import SpherePWaveTimeStep as _s
+    return _s(radius, density, young)
 
 
 def aabbExtrema(cutoff=0.0, centers=False):

@@ -21,7 +21,8 @@ pub struct LawOutput<D: Space> {
     pub torque1: D::A,
     /// Torque on body 2 about its mass centre.
     pub torque2: D::A,
-    /// Energy dissipated by Coulomb sliding in this step: `(|Fs_trial| − |Fs_max|)·|Fs_max|/ks`.
+    /// Energy dissipated by Coulomb sliding in this step: `(|Fs_trial| − |Fs_max|)·|Fs_max|/ks`
+    /// (plus, for a Hertz–Mindlin contact being unloaded, the shear energy Thornton's rule releases).
     pub friction_dissipation: Real,
 }
 
@@ -79,17 +80,23 @@ pub(crate) fn forces<D: Space>(
 
     // Shear: rotate the previous elastic shear force, add the increment, cap.
     let mut fs = D::rotate_tangential(&p.shear_force, &k.prev_normal, &n, k.twist_angle);
+    let mut friction_dissipation = 0.0;
     if normal.shear_scale != 1.0 {
-        fs = fs * normal.shear_scale;
+        // The elastic shear energy ½|Fs|²/ks_old, ks_old = ks/s, falls to s times itself: the
+        // released part counts as dissipated (Thornton's unloading, micro-slip).
+        let s = normal.shear_scale;
+        if p.ks > 0.0 {
+            friction_dissipation = 0.5 * fs.norm2() * s * (1.0 - s) / p.ks;
+        }
+        fs = fs * s;
     }
     fs = fs - g.shear_inc * p.ks;
     let max_fs = p.tan_phi * fn_el;
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;
-    let mut friction_dissipation = 0.0;
     if p.sliding {
         if p.ks > 0.0 {
-            friction_dissipation = (fs2.sqrt() - max_fs.max(0.0)) * max_fs.max(0.0) / p.ks;
+            friction_dissipation += (fs2.sqrt() - max_fs.max(0.0)) * max_fs.max(0.0) / p.ks;
         }
         fs = if fs2 > 0.0 { fs * (max_fs / fs2.sqrt()) } else { fs };
         p.shear_viscous = D::V::zero();

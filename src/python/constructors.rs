@@ -136,6 +136,16 @@ pub fn _critical_time_step(py: Python<'_>, dim: usize) -> Option<(f64, usize)> {
     crate::with_scene!(&*g, s, D => s.critical_time_step())
 }
 
+/// The Rayleigh-wave time step estimate of the scene of dimension `dim` and the body giving it,
+/// or None (see `Scene::rayleigh_time_step`; `utils.RayleighWaveTimeStep()` returns its value).
+#[pyfunction]
+#[pyo3(signature = (dim = 3))]
+pub fn _rayleigh_time_step(py: Python<'_>, dim: usize) -> Option<(f64, usize)> {
+    let h = global(dim);
+    let g = h.lock(py);
+    crate::with_scene!(&*g, s, D => s.rayleigh_time_step())
+}
+
 /// Kinetic energy of the scene of dimension `dim`.
 #[pyfunction]
 #[pyo3(signature = (dim = 3))]

@@ -5,7 +5,7 @@ from .. import _args as _a
 from .._missing import placeholder as _placeholder
 
 __all__ = ["disk", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "setContactFriction",
-           "calm", "PWaveTimeStep", "getStress2D", "getVoidRatio2D", "getParticleVolume2D", "getFabricTensorCN2D",
+           "calm", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep", "getStress2D", "getVoidRatio2D", "getParticleVolume2D", "getFabricTensorCN2D",
            "getFabricTensorPO2D"]
 
 
@@ -56,6 +56,19 @@ def PWaveTimeStep():
     """Estimate of the critical time step of the 2D scene (see :func:`sudodem.utils.PWaveTimeStep`)."""
     from .._common import PWaveTimeStep as _p
     return _p(_O())
+
+
+def RayleighWaveTimeStep():
+    """Rayleigh-wave time step estimate of the 2D scene (Hertz–Mindlin contacts; see
+    :func:`sudodem._common.RayleighWaveTimeStep`)."""
+    from .._common import RayleighWaveTimeStep as _r
+    return _r(_O())
+
+
+def SpherePWaveTimeStep(radius, density, young):
+    """P-wave time step ``radius * sqrt(density / young)`` of a sphere."""
+    from .._common import SpherePWaveTimeStep as _s
+    return _s(radius, density, young)
 
 
 def getStress2D(z_dim=1, area=0):
