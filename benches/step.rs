@@ -15,7 +15,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 
 #[path = "common/s1.rs"]
 mod s1;
-use s1::{build, read_state, DEFAULT_STATE};
+use s1::{build, build_with_law, read_state, DEFAULT_STATE};
 
 fn s1_step(c: &mut Criterion) {
     let path = std::env::var("S1_STATE").unwrap_or_else(|_| DEFAULT_STATE.to_string());
@@ -28,6 +28,11 @@ fn s1_step(c: &mut Criterion) {
         g.bench_function(format!("threads_{threads}"), |b| b.iter(|| black_box(&mut scene).step().unwrap()));
         eprintln!("threads={threads}: after {} steps, {} real contacts", scene.iter, scene.interactions.count_real());
     }
+    // The same bed with the Hertz–Mindlin law (issue: at most 1.3× the linear step).
+    sudodem::parallel::set_num_threads(1).expect("thread count");
+    let mut scene = build_with_law(&rows, true);
+    scene.run(200).unwrap();
+    g.bench_function("threads_1_hertz_mindlin", |b| b.iter(|| black_box(&mut scene).step().unwrap()));
     g.finish();
 }
 

@@ -1,6 +1,6 @@
 # Section 7.3 of the SudoDEM paper: 500 poly-superellipsoids of random shape, on a 5 x 5 x 20
 # lattice, fall into a 1 m x 1 m x 4 m box and settle.
-#   sudodem -x examples/psuper_packing.py [outdir] [steps]
+#   sudodem -x examples/psuper_packing.py [outdir] [steps] [linear|hertz]
 # Shapes as the paper draws them (Eq. 9): eps1, eps2 in [0.4, 1.6]; principal lengths lx = 0.1 m,
 # ly, lz in [0.02, 0.1] m; eccentricities ex, ey, ez in [0.2, 0.8] (r+ = l e, r- = l (1 - e)).
 # rho = 2650, kn = 1e5 N/m, ks = 7e4 N/m, mu = 0.1; energy is dissipated in the contacts only
@@ -8,18 +8,32 @@
 # potential and total energy against steps, as Fig. 21), <outdir>/energy.png (if matplotlib is
 # installed), <outdir>/packing_pov.png (POV-Ray render, if povray is installed), <outdir>/packing.txt (SudoDEM's 15-column outputParticles format) and
 # <outdir>/summary.json (packing fraction, contacts, narrow-phase statistics).
+# "hertz": the same packing with the Hertz–Mindlin law (PolySuperellipsoidMat2, G = 3.7e7 Pa,
+# nu = 0.3: at the bed's typical contact force, ~10 N, the Hertz contacts have about the overlap
+# of kn = 1e5 N/m; same friction and viscous ratios).
 import json, math, os, random, sys
 import sudodem
 
 out = sys.argv[1] if len(sys.argv) > 1 else os.path.join("out", "psuper_packing")
 n_steps = int(sys.argv[2]) if len(sys.argv) > 2 else 80000
+law = sys.argv[3] if len(sys.argv) > 3 else "linear"
+if law not in ("linear", "hertz"):
+    raise SystemExit("law must be 'linear' or 'hertz', got %r" % law)
 os.makedirs(out, exist_ok=True)
 rng = random.Random(7)
 sudodem._superquadrics_utils.setSeed(7)
 g = 9.81
 
-mat = PolySuperellipsoidMat(label="grains", Kn=1e5, Ks=7e4, frictionAngle=math.atan(0.1), density=2650,
-                            betan=0.5, betas=0.5)
+if law == "hertz":
+    mat = PolySuperellipsoidMat2(label="grains", G=3.7e7, nu=0.3, frictionAngle=math.atan(0.1), density=2650,
+                                 betan=0.5, betas=0.5)
+    physics = [Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys()]
+    contact_law = [PolySuperellipsoidLaw2()]
+else:
+    mat = PolySuperellipsoidMat(label="grains", Kn=1e5, Ks=7e4, frictionAngle=math.atan(0.1), density=2650,
+                                betan=0.5, betas=0.5)
+    physics = [Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys()]
+    contact_law = [PolySuperellipsoidLaw()]
 O.materials.append(mat)
 # The box: floor z = 0, sides x, y = 0 and 1 (4 m tall: open top).
 O.bodies.append([utils.wall(0, axis=2, sense=1, material=mat),
@@ -53,8 +67,7 @@ O.engines = [
     InsertionSortCollider([Bo1_PolySuperellipsoid_Aabb(), Bo1_Wall_Aabb()], verletDist=0.01),
     InteractionLoop([Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom(),
                      Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom()],
-                    [Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys()],
-                    [PolySuperellipsoidLaw()]),
+                    physics, contact_law),
     NewtonIntegrator(damping=0.0, gravity=(0, 0, -g), isSuperquadrics=2, label="newton"),
     # ParaView time series: open <out>/vtk/psuperparticles.pvd (contacts, boundaries likewise).
     VTKRecorder(fileName=os.path.join(out, "vtk", "psuper"), iterPeriod=5000, recorders=["all"], resolution=8),
@@ -81,7 +94,7 @@ phi = 1 - utils.voxelPorosity(250, (0, 0, 0), (1, 1, top))
 phi_lower = 1 - utils.voxelPorosity(250, (0, 0, 0), (1, 1, 0.5 * top))
 mean_volume = sum(b.shape.getVolume() for b in grains) / len(grains)
 st = sudodem.contactStats()
-summary = dict(n=len(grains), steps=O.iter, time=O.time, kinetic_energy=utils.kineticEnergy(),
+summary = dict(law=law, n=len(grains), steps=O.iter, time=O.time, kinetic_energy=utils.kineticEnergy(),
                initial_total_energy=rows[0][3], final_total_energy=rows[-1][3],
                contacts=O.interactions.countReal(), bed_height_95pct=top, packing_fraction=phi,
                packing_fraction_lower_half=phi_lower, mean_particle_volume=mean_volume,

@@ -9,6 +9,7 @@
 //! - `NSTEPS` (3000), `WARMUP` (200), `THREADS` (1),
 //! - `STATE` (path of the settled state, default /work/shared/bench/data/s1_settled_state.txt.gz),
 //! - `REPEAT` (1): run the timed protocol this many times, each from a freshly built scene.
+//! - `LAW` (`linear`): `hertz` runs the Hertz–Mindlin variant of the bed (`s1::build_with_law`).
 //! - `DUMP` (unset): write the final state of the (last) run to this path, in the format of the
 //!   start state (id x y z radius vx vy vz wx wy wz), for comparison with YADE's.
 //!
@@ -24,7 +25,7 @@ use sudodem::prelude::*;
 
 #[path = "../benches/common/s1.rs"]
 mod s1;
-use s1::{build, read_state, DEFAULT_STATE};
+use s1::{build_with_law, read_state, DEFAULT_STATE};
 use sudodem::shape::ShapeGeometry;
 
 const R: Real = 0.005;
@@ -132,11 +133,13 @@ fn main() {
     let threads: usize = param("THREADS", "1").parse().expect("THREADS");
     let repeat: usize = param("REPEAT", "1").parse().expect("REPEAT");
     let path = param("STATE", DEFAULT_STATE);
+    let law = param("LAW", "linear");
+    assert!(law == "linear" || law == "hertz", "LAW must be linear or hertz, got {law}");
     sudodem::parallel::set_num_threads(threads).expect("thread count");
     let rows = read_state(&path);
     let n = rows.len();
     for _ in 0..repeat {
-        let mut s = build(&rows);
+        let mut s = build_with_law(&rows, law == "hertz");
         let t_w = Instant::now();
         s.run(warmup).unwrap();
         let warm_s = t_w.elapsed().as_secs_f64();
@@ -151,10 +154,11 @@ fn main() {
         let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
         let load: Vec<&str> = load.split_whitespace().take(3).collect();
         println!(
-            "RESULT {{\"scene\": \"S1\", \"code\": \"sudodem-rs\", \"threads\": {}, \"nsteps\": {}, \"warmup\": {}, \
+            "RESULT {{\"scene\": \"S1\", \"code\": \"sudodem-rs\", \"law\": \"{}\", \"threads\": {}, \"nsteps\": {}, \"warmup\": {}, \
              \"n_particles\": {}, \"wall_s\": {:.4}, \"cpu_s\": {:.2}, \"us_per_particle_step\": {:.4}, \
              \"us_per_particle_step_cpu\": {:.4}, \"us_per_contact_step\": {:.4}, \"contacts_avg\": {}, \
              \"warmup_wall_s\": {:.3}, \"start\": {}, \"end\": {}, \"loadavg\": [{}]}}",
+            law,
             sudodem::parallel::num_threads(),
             nsteps,
             warmup,

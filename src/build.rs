@@ -122,7 +122,9 @@ impl<D: Space> Scene<D> {
                 MaterialKind::Superquadrics => PhysFunctor::Superquadrics,
                 MaterialKind::PolySuperellipsoid => PhysFunctor::PolySuperellipsoid,
                 MaterialKind::GjkParticle => PhysFunctor::GjkParticle,
-                MaterialKind::Superquadrics2 => PhysFunctor::HertzMindlin(HertzFamily::Superquadrics, Default::default()),
+                MaterialKind::Superquadrics2 => {
+                    PhysFunctor::HertzMindlin(HertzFamily::Superquadrics, Default::default())
+                }
                 MaterialKind::PolySuperellipsoid2 => {
                     PhysFunctor::HertzMindlin(HertzFamily::PolySuperellipsoid, Default::default())
                 }

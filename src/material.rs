@@ -200,6 +200,10 @@ impl Material {
     pub fn validate(&self) -> Result<(), SimError> {
         let f = self.frict();
         check_positive("density", f.density)?;
+        if let Material::Elastic(_, _) = self {
+            check_poisson("nu", f.poisson)?;
+            check_positive("G", f.young / (2.0 * (1.0 + f.poisson)))?;
+        }
         check_nonneg("young", f.young)?;
         check_nonneg("poisson", f.poisson)?;
         if !(f.friction_angle.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&f.friction_angle)) {
@@ -213,10 +217,6 @@ impl Material {
         if let Some((kn, ks)) = self.stiffness() {
             check_nonneg("Kn", kn)?;
             check_nonneg("Ks", ks)?;
-        }
-        if let Material::Elastic(_, _) = self {
-            check_positive("G", f.young)?;
-            check_poisson("nu", f.poisson)?;
         }
         if let Material::RolFrict(r) = self {
             check_nonneg("alphaKr", r.alpha_kr)?;

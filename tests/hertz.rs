@@ -19,7 +19,13 @@ fn mindlin(betan: Real) -> PhysFunctor {
     PhysFunctor::HertzMindlin(HertzFamily::Frict, MindlinParams { betan: Some(betan), ..Default::default() })
 }
 
-fn engines<D: Space>(s: &mut Scene<D>, kinds: &[ShapeKind], geom: Vec<GeomFunctor>, phys: PhysFunctor, law: LawFunctor) {
+fn engines<D: Space>(
+    s: &mut Scene<D>,
+    kinds: &[ShapeKind],
+    geom: Vec<GeomFunctor>,
+    phys: PhysFunctor,
+    law: LawFunctor,
+) {
     s.add_engine(Engine::ForceResetter);
     s.add_engine(Engine::Collider(InsertionSortCollider::new(kinds.iter().map(|k| BoundFunctor(*k)).collect(), -0.5)));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(geom, vec![phys], vec![law])));
@@ -73,9 +79,13 @@ fn two_sphere_impact_follows_hertz_theory() {
     let b = s.add_sphere(Vec3::new(r * 1.0001, 0.0, 0.0), r, m).unwrap().0;
     s.bodies[a].state.vel = Vec3::new(v, 0.0, 0.0);
     s.bodies[b].state.vel = Vec3::new(-v, 0.0, 0.0);
-    engines(&mut s, &[ShapeKind::Sphere], vec![GeomFunctor::SphereSphere], mindlin(0.0), LawFunctor::Mindlin {
-        include_moment: false,
-    });
+    engines(
+        &mut s,
+        &[ShapeKind::Sphere],
+        vec![GeomFunctor::SphereSphere],
+        mindlin(0.0),
+        LawFunctor::Mindlin { include_moment: false },
+    );
     s.dt = 1e-8;
     let (d, f, tc, vel) = impact(&mut s, 100_000);
     let mass = rho * 4.0 / 3.0 * PI * r.powi(3);
@@ -115,7 +125,9 @@ fn sphere_wall_impact_with_the_wall_as_a_half_space() {
         let (d, f, tc, vel) = impact(&mut s, 100_000);
         let mass = rho * 4.0 / 3.0 * PI * r.powi(3);
         let (d0, f0, tc0) = hertz_impact(e_star_of * e / (1.0 - nu * nu), r, mass, v);
-        eprintln!("sphere on wall (E_wall {wall_young:e}): δ {d:.4e}/{d0:.4e}, F {f:.4e}/{f0:.4e}, tc {tc:.4e}/{tc0:.4e}");
+        eprintln!(
+            "sphere on wall (E_wall {wall_young:e}): δ {d:.4e}/{d0:.4e}, F {f:.4e}/{f0:.4e}, tc {tc:.4e}/{tc0:.4e}"
+        );
         assert!(rel(d, d0) < 5e-3 && rel(f, f0) < 5e-3 && rel(tc, tc0) < 5e-3);
         assert!(rel(vel[b].z, v) < 1e-6);
     }
@@ -208,9 +220,13 @@ fn energy_is_conserved_without_damping() {
         s.bodies[a].state.vel = Vec3::new(1.0, 0.2, 0.0);
         s.bodies[b].state.vel = Vec3::new(-1.0, 0.0, 0.1);
         s.bodies[b].state.ang_vel = Vec3::new(0.0, 0.0, 30.0);
-        engines(&mut s, &[ShapeKind::Sphere], vec![GeomFunctor::SphereSphere], mindlin(0.0), LawFunctor::Mindlin {
-            include_moment: false,
-        });
+        engines(
+            &mut s,
+            &[ShapeKind::Sphere],
+            vec![GeomFunctor::SphereSphere],
+            mindlin(0.0),
+            LawFunctor::Mindlin { include_moment: false },
+        );
         s.energy.enabled = true;
         s.dt = 2e-8;
         let total = |s: &Scene<D3>| s.energies().iter().map(|(_, x)| x).sum::<Real>();
@@ -276,7 +292,8 @@ fn round_superellipsoid_is_the_sphere_limit() {
     s.add_wall(0.0, 2, 1, m).unwrap().0;
     let se = Superellipsoid::new(r, r, r, 1.0, 1.0).unwrap();
     let a = s.add_superellipsoid(se.clone(), Vec3::new(0.0, 0.0, 0.999 * r), Quat::identity(), m).unwrap().0;
-    let b = s.add_superellipsoid(se, Vec3::new(0.3, 0.0, 0.999 * r), Quat::from_euler_angles(0.3, 0.2, 0.1), m).unwrap().0;
+    let b =
+        s.add_superellipsoid(se, Vec3::new(0.3, 0.0, 0.999 * r), Quat::from_euler_angles(0.3, 0.2, 0.1), m).unwrap().0;
     let c = s.add_sphere(Vec3::new(0.3, 0.0, 2.997 * r), r, m).unwrap().0;
     let _ = (a, b, c);
     s.add_engine(Engine::ForceResetter);
@@ -299,7 +316,10 @@ fn round_superellipsoid_is_the_sphere_limit() {
         let h = c.phys.hertz.as_deref().expect("Hertz physics");
         let r_star = if s.bodies[i.id1 as usize].shape.kind() == ShapeKind::Wall { r } else { r / 2.0 };
         let sph = el.spherical(r_star);
-        eprintln!("#{}-#{}: kno {:.10e} vs {:.10e}, kso {:.6e} vs {:.6e}", i.id1, i.id2, h.kno, sph.kno, h.kso, sph.kso);
+        eprintln!(
+            "#{}-#{}: kno {:.10e} vs {:.10e}, kso {:.6e} vs {:.6e}",
+            i.id1, i.id2, h.kno, sph.kno, h.kso, sph.kso
+        );
         assert!(rel(h.kno, sph.kno) < 1e-6 && rel(h.kso, sph.kso) < 1e-6);
         seen += 1;
     }

@@ -148,6 +148,27 @@ def t7_limits(w0, mu, e, v, R):
     )
 
 
+def rigid4(theta_deg, mu, e, v, R):
+    """Rigid body with Coulomb friction and no tangential compliance (for the plots): the sliding
+    limit while tanθ ≥ 3.5 μ(1+e), else rolling at the end (e_t = 5/7, ω' = -5 vt/(7R), angle 0)."""
+    th = math.radians(theta_deg)
+    if math.tan(th) >= 3.5 * mu * (1 + e):
+        return t4_limits(theta_deg, mu, e, v, R)
+    return dict(et=5 / 7, w=-5 * v * math.sin(th) / (7 * R), angle=0.0)
+
+
+def rigid5(psi1):
+    """e = 1 rigid body: sliding for ψ1 ≥ 7, else rolling (ψ2 = 0, -Rω'/(μ vn) = 5ψ1/7)."""
+    return t5_limits(psi1) if psi1 >= 7 else dict(psi2=0.0, spin=5 * psi1 / 7)
+
+
+def rigid6(w0, mu, e, vn, R):
+    """Rigid body: sliding for Rω0 ≥ 3.5 μ(1+e) vn, else rolling (β = 0, angle 0)."""
+    if R * w0 >= 3.5 * mu * (1 + e) * vn:
+        return t6_limits(w0, mu, e, vn, R)
+    return dict(beta=0.0, angle=0.0)
+
+
 # ----------------------------------------------------------------------------------------------
 # The runner
 # ----------------------------------------------------------------------------------------------

@@ -49,7 +49,12 @@ pub fn surface_curvature(shape: &Shape3, pose: &Pose, p: &Vec3) -> SurfaceCurvat
     let principal = |pc: crate::shape::PrincipalCurvatures, r_eq: Real| {
         let (lo, hi) = (1.0 / (CLAMP * r_eq), CLAMP / r_eq);
         let c = |k: Real| if k.is_nan() { lo } else { k.clamp(lo, hi) };
-        SurfaceCurvature::Principal { k1: c(pc.min), d1: pose.rot * pc.dir_min, k2: c(pc.max), d2: pose.rot * pc.dir_max }
+        SurfaceCurvature::Principal {
+            k1: c(pc.min),
+            d1: pose.rot * pc.dir_min,
+            k2: c(pc.max),
+            d2: pose.rot * pc.dir_max,
+        }
     };
     let local = || pose.rot.transpose() * (p - pose.origin);
     match shape {

@@ -106,13 +106,29 @@ pub trait NarrowPhase<D: Dim> {
     ) -> (Option<Touch<D>>, Option<QueryStats>);
     /// Relative curvatures `(A, B)`, `A ≤ B`, of the two surfaces at a contact of `a` (body 1) and
     /// `b` with unit normal `normal` and surface points `p1`, `p2` ([`curvature`]).
-    fn relative_curvatures(a: &Self, pa: &Pose, p1: &D::V, b: &Self, pb: &Pose, p2: &D::V, normal: &D::V) -> (Real, Real);
+    fn relative_curvatures(
+        a: &Self,
+        pa: &Pose,
+        p1: &D::V,
+        b: &Self,
+        pb: &Pose,
+        p2: &D::V,
+        normal: &D::V,
+    ) -> (Real, Real);
     /// Whether those curvatures depend on where the surfaces touch (superquadrics).
     fn curvature_varies(a: &Self, b: &Self) -> bool;
 }
 
 impl NarrowPhase<D3> for Shape3 {
-    fn relative_curvatures(a: &Self, pa: &Pose, p1: &Vec3, b: &Self, pb: &Pose, p2: &Vec3, normal: &Vec3) -> (Real, Real) {
+    fn relative_curvatures(
+        a: &Self,
+        pa: &Pose,
+        p1: &Vec3,
+        b: &Self,
+        pb: &Pose,
+        p2: &Vec3,
+        normal: &Vec3,
+    ) -> (Real, Real) {
         let c1 = curvature::surface_curvature(a, pa, p1);
         let c2 = curvature::surface_curvature(b, pb, p2);
         curvature::relative_curvatures(&c1, &c2, normal)

@@ -182,9 +182,17 @@ impl InteractionLoop {
                 let pf = self.phys_for(a.0, b.0);
                 if let Some(pf) = pf {
                     let (linear, hertz) = self.laws();
-                    let (need, law) = if pf.is_hertz() { (hertz, "Law2_ScGeom_MindlinPhys_Mindlin()") } else { (linear, "Law2_ScGeom_FrictPhys_CundallStrack()") };
+                    let (need, law) = if pf.is_hertz() {
+                        (hertz, "Law2_ScGeom_MindlinPhys_Mindlin()")
+                    } else {
+                        (linear, "Law2_ScGeom_FrictPhys_CundallStrack()")
+                    };
                     if need.is_none() && !self.law_functors.is_empty() {
-                        return Err(SimError::MissingLaw(ida, idb, format!("{law} (for the contacts {} makes)", pf.name())));
+                        return Err(SimError::MissingLaw(
+                            ida,
+                            idb,
+                            format!("{law} (for the contacts {} makes)", pf.name()),
+                        ));
                     }
                     if pf.is_hertz() {
                         for id in [ida, idb] {

@@ -57,7 +57,8 @@ pub fn carlson_rd(x: Real, y: Real, z: Real) -> Real {
             let ec = ea - eb;
             let ed = ea - 6.0 * eb;
             let ef = ed + ec + ec;
-            let s = 1.0 + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * dz * ef)
+            let s = 1.0
+                + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * dz * ef)
                 + dz * (ef / 6.0 + dz * (-9.0 / 22.0 * ec + 3.0 / 26.0 * dz * ea));
             return 3.0 * sum + fac * s / (mu * mu.sqrt());
         }

@@ -10,7 +10,9 @@
 //!   every step as the contact point moves over a superquadric surface.
 //! - **Tangential**: Mindlin's no-slip stiffness `ks = kso √δ` (`kso = 8 G* √R*` for spheres,
 //!   `1/G* = (2 − ν1)/G1 + (2 − ν2)/G2`; Eq. 4b otherwise), applied incrementally:
-//!   `Fs ← rot(Fs)·s − ks Δu`, Coulomb cap `|Fs| ≤ μ Fn`. The factor `s` is Thornton's rule for
+//!   `Fs ← rot(Fs)·s − ks Δu`, Coulomb cap `|Fs| ≤ μ Fn` on the total normal force (elastic plus
+//!   viscous, never tensile: the linear law caps on the elastic part), so that a sliding impact
+//!   transfers the rigid-body tangential impulse μ m̄ (1 + e) vn. The factor `s` is Thornton's rule for
 //!   a decreasing overlap (Thornton, Cummins & Cleary, *Powder Technol.* 210 (2011) 189–197):
 //!   when the tangential stiffness falls (unloading), the carried elastic shear force is scaled
 //!   by `ks_new/ks_old`, so that it never exceeds what the smaller contact can hold elastically
@@ -127,7 +129,7 @@ pub fn apply<D: Space>(
     let shear_scale = if ks < p.ks && p.ks > 0.0 { ks / p.ks } else { 1.0 };
     p.kn = kn;
     p.ks = ks;
-    let normal = NormalTerms { elastic: kn * d, damping_stiffness: 1.5 * kn, shear_scale };
+    let normal = NormalTerms { elastic: kn * d, damping_stiffness: 1.5 * kn, shear_scale, cap_on_total: true };
     forces(g, k, p, pos1, pos2, m_eff, rolling, normal)
 }
 

@@ -37,7 +37,8 @@ pub fn apply<D: Space>(
     m_eff: Real,
     rolling: bool,
 ) -> LawOutput<D> {
-    let normal = NormalTerms { elastic: p.kn * g.depth, damping_stiffness: p.kn, shear_scale: 1.0 };
+    let normal =
+        NormalTerms { elastic: p.kn * g.depth, damping_stiffness: p.kn, shear_scale: 1.0, cap_on_total: false };
     forces(g, k, p, pos1, pos2, m_eff, rolling, normal)
 }
 
@@ -51,6 +52,10 @@ pub(crate) struct NormalTerms {
     /// Factor on the carried elastic shear force before the increment (1, or the decrease of the
     /// tangential stiffness of a Hertz–Mindlin contact being unloaded).
     pub shear_scale: Real,
+    /// Cap the shear force at μ times the total (elastic + viscous, non-tensile) normal force
+    /// rather than the elastic one (the Hertz–Mindlin law: a sliding impact then transfers the
+    /// tangential impulse μ m(1+e)vn of rigid-body theory).
+    pub cap_on_total: bool,
 }
 
 /// The part common to the laws: normal viscous force, incremental shear force with its Coulomb
@@ -91,7 +96,7 @@ pub(crate) fn forces<D: Space>(
         fs = fs * s;
     }
     fs = fs - g.shear_inc * p.ks;
-    let max_fs = p.tan_phi * fn_el;
+    let max_fs = p.tan_phi * if normal.cap_on_total { fn_el + fn_visc } else { fn_el };
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;
     if p.sliding {

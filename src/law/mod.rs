@@ -9,10 +9,10 @@ pub mod linear;
 use crate::contact::Algorithm;
 use crate::interaction::{ContactPhys, RollingParams};
 use crate::material::{Material, MaterialKind};
-use hertz::{HertzState, MindlinParams};
 use crate::math::Real;
 use crate::shape::ShapeKind;
 use crate::space::Space;
+use hertz::{HertzState, MindlinParams};
 use serde::{Deserialize, Serialize};
 
 /// Geometry functors: each handles some pairs of shape kinds.
@@ -363,7 +363,8 @@ impl LawFunctor {
     pub fn rolling(self) -> bool {
         matches!(
             self,
-            LawFunctor::RollingResistance { use_rolling_resistance: true } | LawFunctor::Mindlin { include_moment: true }
+            LawFunctor::RollingResistance { use_rolling_resistance: true }
+                | LawFunctor::Mindlin { include_moment: true }
         )
     }
     /// Is it a Hertz–Mindlin law (for contacts made by a Hertz–Mindlin physics functor)?

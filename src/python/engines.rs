@@ -394,7 +394,10 @@ functor_class!(
 );
 
 /// Parse the keywords of a Hertz–Mindlin physics functor (see [`Ip2Mindlin`]).
-fn mindlin_params(class: &str, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(MindlinParams, [Option<f64>; 2], String)> {
+fn mindlin_params(
+    class: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<(MindlinParams, [Option<f64>; 2], String)> {
     use crate::law::hertz::damping_ratio_for_restitution;
     let mut p = MindlinParams::default();
     let mut rest = [None, None];
@@ -404,7 +407,9 @@ fn mindlin_params(class: &str, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(
         if x.is_finite() && (0.0..1.0).contains(&x) {
             Ok(x)
         } else {
-            Err(PyValueError::new_err(format!("{class}: {name} = {x} is out of range: must be in [0, 1) (damping ratio)")))
+            Err(PyValueError::new_err(format!(
+                "{class}: {name} = {x} is out of range: must be in [0, 1) (damping ratio)"
+            )))
         }
     };
     for (k, v) in kw.iter() {

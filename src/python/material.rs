@@ -145,10 +145,22 @@ fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
             "young" | "poisson" => return false,
             _ => {
                 return match name {
-                    "frictionAngle" => { f.friction_angle = v; true }
-                    "density" => { f.density = v; true }
-                    "betan" => { f.betan = v; true }
-                    "betas" => { f.betas = v; true }
+                    "frictionAngle" => {
+                        f.friction_angle = v;
+                        true
+                    }
+                    "density" => {
+                        f.density = v;
+                        true
+                    }
+                    "betan" => {
+                        f.betan = v;
+                        true
+                    }
+                    "betas" => {
+                        f.betas = v;
+                        true
+                    }
                     _ => false,
                 }
             }

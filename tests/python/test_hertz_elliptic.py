@@ -2,8 +2,8 @@
 Mechanics*, 1985, §4.2).
 
 The oracle below is written from the theory, not from the engine: the complete elliptic integrals
-come from the arithmetic–geometric mean (Gauss/Legendre; cross-checked against Gauss–Legendre
-quadrature), the ellipse shape from Johnson's relation between the curvature ratio B/A and the
+come from the arithmetic–geometric mean (Gauss/Legendre; cross-checked against trapezoidal
+quadrature and Legendre's relation), the ellipse shape from Johnson's relation between the curvature ratio B/A and the
 eccentricity, solved by bisection, and the two-body relative curvatures from Johnson's closed
 formula with the angle between the principal directions (Eq. 4.3). The oracle is itself verified
 (i) in the sphere limit against F = (4/3) E* √R* δ^{3/2} and (ii) by integrating the Boussinesq
@@ -17,17 +17,16 @@ import math
 import numpy as np
 import pytest
 
-import sudodem
 from sudodem import (
-    O, Quaternion, Vector3, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
-    SuperquadricsMat2, SuperquadricsMat, FrictMat, PolySuperellipsoidMat2,
+    O, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator,
+    SuperquadricsMat2, FrictMat, PolySuperellipsoidMat2,
     Bo1_Superquadrics_Aabb, Bo1_Wall_Aabb, Bo1_Sphere_Aabb, Bo1_PolySuperellipsoid_Aabb,
     Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2, Ig2_Wall_Superquadrics_SuperquadricsGeom2,
     Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
     Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom, Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom,
-    Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys, Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys,
+    Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys,
     Ip2_FrictMat_FrictMat_MindlinPhys, Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys,
-    SuperquadricsLaw2, SuperquadricsLaw, PolySuperellipsoidLaw2, Law2_ScGeom_MindlinPhys_Mindlin,
+    SuperquadricsLaw2, PolySuperellipsoidLaw2, Law2_ScGeom_MindlinPhys_Mindlin,
 )
 from sudodem import _superquadrics_utils as su
 from sudodem.utils import sphere, wall
@@ -226,6 +225,7 @@ def test_oracle_pressure_satisfies_the_contact_condition(ratio):
 G, NU = 1.0e7, 0.3
 E_YOUNG = 2 * G * (1 + NU)
 REPORT = []  # rows (case, B/A, δ, F_engine, F_oracle, rel) for the summary
+DEPOSITIONS = []  # (kind, n, packing fraction, bed top, contacts, Ek/ΔEp, max rise, final drift)
 
 
 def _sq_engines():
@@ -262,7 +262,7 @@ def _rotate(q, v):
 
 def _ori_tuple(b):
     q = b.state.ori
-    return (q.w, q.x, q.y, q.z) if hasattr(q, "w") else tuple(q)
+    return (q.w, q.x, q.y, q.z)
 
 
 def _new_ellipsoid(semi, mat, q=None):
@@ -437,6 +437,116 @@ def test_ellipsoid_pair_with_oblique_normal(phi):
     assert abs(rel) < 0.01, (math.degrees(phi), A, B, F, Fo, rel)
 
 
+# --- (a', b') contacts away from the poles -----------------------------------------------------
+
+
+def _rotation_matrix(q):
+    return np.column_stack([_rotate(q, e) for e in np.eye(3)])
+
+
+def ellipsoid_support_curvatures(semi, q, n):
+    """Principal curvatures and (world) directions of the ellipsoid x^T M x = 1 (M = diag(1/a²)),
+    orientation q, at the point where its outward normal is the world unit vector n.
+
+    The point is p = M⁻¹ν / √(νᵀ M⁻¹ ν) (ν = n in the body frame); the shape operator of the
+    implicit surface is P (∇²F) P / |∇F| with F = xᵀMx, P = I − ννᵀ; its two non-zero
+    eigenvalues are the principal curvatures."""
+    R = _rotation_matrix(q)
+    nu = R.T @ np.asarray(n, float)
+    M = np.diag(1.0 / np.asarray(semi, float) ** 2)
+    Minv = np.linalg.inv(M)
+    p = Minv @ nu / math.sqrt(nu @ Minv @ nu)
+    grad = 2 * M @ p
+    assert np.allclose(grad / np.linalg.norm(grad), nu, atol=1e-12)
+    P = np.eye(3) - np.outer(nu, nu)
+    S = P @ (2 * M) @ P / np.linalg.norm(grad)
+    w, V = np.linalg.eigh(S)
+    order = np.argsort(np.abs(V.T @ nu))  # the two tangent eigenvectors first (ν has eigenvalue 0)
+    (i1, i2) = sorted(order[:2], key=lambda i: w[i])
+    return (w[i1], R @ V[:, i1]), (w[i2], R @ V[:, i2]), R @ p
+
+
+def _random_quat(rng):
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    return tuple(q)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_tilted_ellipsoid_on_wall_matches_oracle(seed):
+    """A randomly oriented ellipsoid on the wall: the contact is at the point whose normal is −z,
+    away from any pole; its curvatures from the implicit-surface shape operator."""
+    rng = np.random.default_rng(seed)
+    semi = (0.03, 0.015, 0.01)
+    q = _random_quat(rng)
+    (k1, _), (k2, _), p = ellipsoid_support_curvatures(semi, q, (0, 0, -1))
+    delta = 3e-5
+    _hertz_mat()
+    b = _new_ellipsoid(semi, "m", q)
+    _check_orientation(b, q)
+    b.state.pos = (0.0, 0.0, -p[2] - delta)
+    O.bodies.append(b)
+    O.bodies.append(wall(0, axis=2, sense=1, material="m"))
+    _sq_engines()
+    O.step()
+    i = _contact(b.id)
+    d = i.geom.penetrationDepth
+    assert abs(d / delta - 1) < 1e-6, (d, delta)
+    A, B = 0.5 * k1, 0.5 * k2
+    e_star = e_star_of(E_YOUNG, NU, E_YOUNG, NU)
+    F = i.phys.normalForce.norm()
+    Fo = hertz_force(A, B, e_star, d)
+    rel = _record(f"wall tilted #{seed}", B / A, d, F, Fo)
+    assert abs(rel) < 0.01, (seed, A, B, F, Fo, rel)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_ellipsoid_pair_matches_oracle(seed):
+    """Two randomly oriented ellipsoids touching at general points: with the engine's normal n,
+    the contact points are the points of normal +n on body 1 and −n on body 2; their principal
+    curvatures and directions (shape operator) give A, B by Johnson's formula with the angle
+    between the directions of κ1' and κ2'."""
+    rng = np.random.default_rng(100 + seed)
+    s1, s2 = (0.03, 0.015, 0.01), (0.02, 0.012, 0.009)
+    q1, q2 = _random_quat(rng), _random_quat(rng)
+    u = rng.normal(size=3)
+    u /= np.linalg.norm(u)
+    # the points of normal +u on body 1 and −u on body 2 are made to overlap by δ0 along u:
+    # u is then the common normal (to O(δ0/R))
+    _, _, p1 = ellipsoid_support_curvatures(s1, q1, u)
+    _, _, p2 = ellipsoid_support_curvatures(s2, q2, -u)
+    delta0 = 2e-5
+    shift = p1 - p2 - delta0 * u
+    c1 = np.array([0.001, 0.002, 0.003])
+    _hertz_mat()
+    b1, b2 = _new_ellipsoid(s1, "m", q1), _new_ellipsoid(s2, "m", q2)
+    b1.state.pos = tuple(c1)
+    b2.state.pos = tuple(c1 + shift)
+    O.bodies.append(b1)
+    O.bodies.append(b2)
+    _sq_engines()
+    O.step()
+    i = _contact(b1.id)
+    n = np.array(i.geom.normal)
+    n /= np.linalg.norm(n)
+    if n @ (np.array(b2.state.pos) - np.array(b1.state.pos)) < 0:
+        n = -n
+    (k1a, d1a), (k1b, _), x1 = ellipsoid_support_curvatures(s1, q1, n)
+    (k2a, d2a), (k2b, _), x2 = ellipsoid_support_curvatures(s2, q2, -n)
+    # the depth the engine reports is the overlap of the two surfaces along its normal
+    assert n @ u > 1 - 1e-3, (n, u)
+    depth_geom = ((c1 + x1) - (c1 + shift + x2)) @ n
+    d = i.geom.penetrationDepth
+    assert abs(d / depth_geom - 1) < 1e-3, (d, depth_geom)
+    phi = math.acos(min(1.0, abs(d1a @ d2a)))
+    A, B = relative_curvatures(k1a, k1b, k2a, k2b, phi)
+    e_star = e_star_of(E_YOUNG, NU, E_YOUNG, NU)
+    F = i.phys.normalForce.norm()
+    Fo = hertz_force(A, B, e_star, d)
+    rel = _record(f"pair random #{seed}", B / A, d, F, Fo)
+    assert abs(rel) < 0.01, (seed, A, B, d, F, Fo, rel)
+
+
 # --- (c) the sphere limit -------------------------------------------------------------------
 
 
@@ -513,10 +623,150 @@ def test_spherical_superellipsoids_equal_the_sphere_law(R1, R2, direction):
         assert abs(F_sq / hertz_force(A, A, e_star, d_sq) - 1) < 1e-9
 
 
-def test_print_report(capsys):
-    """Not a check: prints the table of the cases run above (visible with ``-s``)."""
-    with capsys.disabled():
-        if REPORT:
-            print("\n%-24s %7s %11s %13s %13s %11s" % ("case", "B/A", "delta", "F_engine", "F_oracle", "rel.err"))
-            for c, r, d, F, Fo, rel in REPORT:
-                print("%-24s %7.3f %11.4e %13.6e %13.6e %11.3e" % (c, r, d, F, Fo, rel))
+# --- the documented curvature clamp ---------------------------------------------------------
+
+
+def _superellipsoid_volume(a, b, c, eps):
+    """Volume of |x/a|^{2/ε} + |y/b|^{2/ε} + |z/c|^{2/ε} = 1 (equal squareness):
+    2abc ε² B(ε/2 + 1, ε) B(ε/2, ε/2)."""
+    beta = lambda x, y: math.gamma(x) * math.gamma(y) / math.gamma(x + y)
+    return 2 * a * b * c * eps * eps * beta(eps / 2 + 1, eps) * beta(eps / 2, eps / 2)
+
+
+@pytest.mark.parametrize("eps", [0.5, 0.7, 1.5, 1.8])
+def test_flat_and_pointed_poles_follow_the_clamp(eps):
+    """At the pole of a superellipsoid with ε < 1 both curvatures vanish, with ε > 1 they are
+    infinite; the model clamps each radius of curvature to [r_eq/100, 100 r_eq] (r_eq: radius of
+    the sphere of equal volume), so the pole contacts the wall as a sphere of radius 100 r_eq
+    (flat) or r_eq/100 (pointed)."""
+    semi = (0.02, 0.015, 0.01)
+    _hertz_mat()
+    b = su.NewSuperquadrics2(*semi, eps, eps, "m")
+    V = _superellipsoid_volume(*semi, eps)
+    assert abs(b.shape.getVolume() / V - 1) < 1e-12
+    r_eq = (3 * V / (4 * math.pi)) ** (1 / 3)
+    delta = 1e-5
+    b.state.pos = (0, 0, semi[2] - delta)
+    O.bodies.append(b)
+    O.bodies.append(wall(0, axis=2, sense=1, material="m"))
+    _sq_engines()
+    O.step()
+    i = _contact(b.id)
+    d = i.geom.penetrationDepth
+    assert abs(d / delta - 1) < 1e-6
+    R_star = 100 * r_eq if eps < 1 else r_eq / 100
+    e_star = e_star_of(E_YOUNG, NU, E_YOUNG, NU)
+    F = i.phys.normalForce.norm()
+    Fo = hertz_force(0.5 / R_star, 0.5 / R_star, e_star, d)
+    rel = _record(f"clamp eps={eps}", 1.0, d, F, Fo)
+    assert abs(rel) < 1e-9, (eps, F, Fo)
+
+
+# ---------------------------------------------------------------------------------------------
+# A small deposition with the Hertz–Mindlin law
+# ---------------------------------------------------------------------------------------------
+
+BOX = 0.06
+
+
+def _deposit(kind, nsteps=20000, chunk=250):
+    """45 randomly oriented superellipsoids (ε = 0.8, 1.2) or poly-superellipsoids dropped from a
+    grid into a 6 cm box of walls under gravity: Hertz–Mindlin with friction 0.4, contact
+    damping βn = βs = 0.3, local damping 0.2. Returns the energy history and the final state."""
+    su.setSeed(1)
+    kw = dict(G=1e6, nu=0.3, density=1000, frictionAngle=0.4, betan=0.3, betas=0.3, label="m",
+              Kn=2000, Ks=1400)  # Kn, Ks: only for the time-step estimate (not used by Hertz)
+    O.materials.append(SuperquadricsMat2(**kw) if kind == "sq" else PolySuperellipsoidMat2(**kw))
+    for ax in range(2):
+        O.bodies.append(wall(0, axis=ax, sense=1, material="m"))
+        O.bodies.append(wall(BOX, axis=ax, sense=-1, material="m"))
+    O.bodies.append(wall(0, axis=2, sense=1, material="m"))
+    rng = np.random.default_rng(3)
+    ids = []
+    for k in range(5):
+        for j in range(3):
+            for i in range(3):
+                if kind == "sq":
+                    b = su.NewSuperquadrics2(0.008, 0.006, 0.0045, 0.8, 1.2, "m", rotate=True)
+                else:
+                    b = su.NewPolySuperellipsoid([0.8, 1.2], [0.008, 0.005, 0.006, 0.005, 0.0045, 0.004], "m",
+                                                 rotate=True)
+                b.state.pos = (0.012 + 0.018 * i + 0.001 * rng.random(), 0.012 + 0.018 * j + 0.001 * rng.random(),
+                               0.012 + 0.018 * k)
+                ids.append(O.bodies.append(b))
+    if kind == "sq":
+        bo = Bo1_Superquadrics_Aabb()
+        geoms = [Ig2_Superquadrics_Superquadrics_SuperquadricsGeom2(), Ig2_Wall_Superquadrics_SuperquadricsGeom2()]
+        phys, laws = [Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys()], [SuperquadricsLaw2()]
+    else:
+        bo = Bo1_PolySuperellipsoid_Aabb()
+        geoms = [Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom(),
+                 Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom()]
+        phys, laws = [Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys()], [PolySuperellipsoidLaw2()]
+    O.engines = [ForceResetter(), InsertionSortCollider([bo, Bo1_Wall_Aabb()], verletDist=0.001),
+                 InteractionLoop(geoms, phys, laws), NewtonIntegrator(damping=0.2, gravity=(0, 0, -9.81))]
+    O.dt = 2e-5
+    O.trackEnergy = True
+    e0 = O.energy
+    totals = [e0.total()]
+    for _ in range(nsteps // chunk):
+        O.run(chunk, True)
+        totals.append(O.energy.total())
+    return ids, e0, O.energy, np.array(totals)
+
+
+def _all_finite():
+    for b in O.bodies:
+        for v in (b.state.pos, b.state.vel, b.state.angVel):
+            assert all(math.isfinite(x) for x in v), (b.id, v)
+        q = _ori_tuple(b)
+        assert all(math.isfinite(x) for x in q) and abs(sum(x * x for x in q) - 1) < 1e-9, (b.id, q)
+    n = 0
+    for i in O.interactions:
+        if not i.isReal:
+            continue
+        n += 1
+        assert math.isfinite(i.geom.penetrationDepth)
+        for v in (i.phys.normalForce, i.phys.shearForce, i.geom.normal, i.geom.contactPoint):
+            assert all(math.isfinite(x) for x in v), (i.id1, i.id2, v)
+        assert math.isfinite(i.phys.kn) and math.isfinite(i.phys.ks)
+    return n
+
+
+@pytest.mark.parametrize("kind", ["sq", "poly"])
+def test_hertz_deposition_settles_without_energy_gain(kind):
+    ids, e0, e, totals = _deposit(kind)
+    assert all(math.isfinite(x) for x in totals)
+    assert all(math.isfinite(v) for v in e.values()), e.items()
+    ncontacts = _all_finite()
+    assert ncontacts > len(ids)  # a bed, not a gas
+    # The sum of the energies and of what was dissipated never rises above a previous value by
+    # more than the integration error (the linear law in the same deposition: < 4e-6 J, 2e-4 of
+    # the total).
+    tol = 5e-4 * abs(totals[0])
+    rise = np.max(totals - np.minimum.accumulate(totals))
+    assert rise < tol, (rise, tol)
+    # Settled: little kinetic energy left compared with the potential energy released.
+    lost = e0["gravPotential"] - e["gravPotential"]
+    kin = e["kinTrans"] + e["kinRot"]
+    assert lost > 0.5 * e0["gravPotential"] and kin < 2e-3 * lost, (kin, lost)
+    # All particles in the box, resting on the floor or on each other.
+    top = 0.0
+    for i in ids:
+        b = O.bodies[i]
+        p = np.array(b.state.pos)
+        assert np.all(p[:2] > 0) and np.all(p[:2] < BOX) and 0 < p[2] < 0.06, (i, p)
+        top = max(top, b.shape.support((0, 0, 1))[2])
+    phi = sum(O.bodies[i].shape.getVolume() for i in ids) / (BOX * BOX * top)
+    DEPOSITIONS.append((kind, len(ids), phi, top, ncontacts, kin / lost, rise / totals[0],
+                        (totals[-1] - totals[0]) / totals[0]))
+
+
+def test_print_report():
+    """Not a check: prints the table of the cases run above (shown with ``-s``)."""
+    print("\n%-24s %7s %11s %13s %13s %11s" % ("case", "B/A", "delta", "F_engine", "F_oracle", "rel.err"))
+    for c, r, d, F, Fo, rel in REPORT:
+        print("%-24s %7.3f %11.4e %13.6e %13.6e %11.3e" % (c, r, d, F, Fo, rel))
+    for kind, n, phi, top, nc, ek, rise, drift in DEPOSITIONS:
+        print(f"deposition {kind}: {n} bodies, packing fraction {phi:.4f} (bed top {top:.4f} m), {nc} contacts, "
+              f"Ek/ΔEp = {ek:.1e}, max rise of the energy sum {rise:.1e}, final drift {drift:+.2e} (of the total)")
