@@ -2,10 +2,12 @@
 //! threads gives bit-identical states. The scene is large enough (2000 spheres, tens of
 //! thousands of interactions) for the parallel paths of the interaction loop (≥ 512
 //! interactions), the force assembly and the integrator / collider (≥ 1024 bodies) to run.
-//! Both runs are in one test because the thread pool is global.
+//! Both runs are in one test because the thread pool is global; once with the linear law, once
+//! with Hertz–Mindlin.
 
 use sudodem::collider::BoundFunctor;
-use sudodem::law::{GeomFunctor, LawFunctor, PhysFunctor};
+use sudodem::law::hertz::MindlinParams;
+use sudodem::law::{GeomFunctor, HertzFamily, LawFunctor, PhysFunctor};
 use sudodem::prelude::*;
 
 struct Rng(u64);
@@ -25,18 +27,25 @@ const NX: usize = 10;
 const NY: usize = 10;
 const NZ: usize = 20;
 
-fn build() -> Scene<D3> {
+fn build(hertz: bool) -> Scene<D3> {
     let mut s: Scene<D3> = Scene::new();
-    let mat = s
-        .add_material(Material::RolFrict(RolFrictMat {
-            kn: 1e5,
-            ks: 5e4,
-            frict: FrictMat { friction_angle: 0.5, density: 2500.0, betan: 0.2, betas: 0.1, ..Default::default() },
-            alpha_kr: 1.0,
-            eta_roll: 0.5,
-            ..Default::default()
-        }))
-        .unwrap();
+    let linear = Material::RolFrict(RolFrictMat {
+        kn: 1e5,
+        ks: 5e4,
+        frict: FrictMat { friction_angle: 0.5, density: 2500.0, betan: 0.2, betas: 0.1, ..Default::default() },
+        alpha_kr: 1.0,
+        eta_roll: 0.5,
+        ..Default::default()
+    });
+    let elastic = Material::Frict(FrictMat {
+        young: 1e8,
+        poisson: 0.3,
+        friction_angle: 0.5,
+        density: 2500.0,
+        betan: 0.0,
+        betas: 0.0,
+    });
+    let mat = s.add_material(if hertz { elastic } else { linear }).unwrap();
     let sp = 2.1 * R;
     let lx = NX as Real * sp + 0.2 * R;
     let ly = NY as Real * sp + 0.2 * R;
@@ -66,8 +75,17 @@ fn build() -> Scene<D3> {
     )));
     s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
         vec![GeomFunctor::SphereSphere, GeomFunctor::WallSphere],
-        vec![PhysFunctor::RolFrict],
-        vec![LawFunctor::RollingResistance { use_rolling_resistance: true }],
+        vec![if hertz {
+            let p = MindlinParams { betan: Some(0.2), betas: Some(0.1), krot: 1e-3, ktwist: 1e-3, eta: 0.5 };
+            PhysFunctor::HertzMindlin(HertzFamily::Frict, p)
+        } else {
+            PhysFunctor::RolFrict
+        }],
+        vec![if hertz {
+            LawFunctor::Mindlin { include_moment: true }
+        } else {
+            LawFunctor::RollingResistance { use_rolling_resistance: true }
+        }],
     )));
     s.add_engine(Engine::Newton(NewtonIntegrator::new(0.2, [0.0, 0.0, -9.81])));
     s.dt = 2e-5;
@@ -109,10 +127,10 @@ struct RunResult {
     n_real: usize,
 }
 
-fn run(threads: usize, steps: u64) -> RunResult {
+fn run(threads: usize, steps: u64, hertz: bool) -> RunResult {
     sudodem::parallel::set_num_threads(threads).expect("thread count");
     assert_eq!(sudodem::parallel::num_threads(), threads);
-    let mut s = build();
+    let mut s = build(hertz);
     let t0 = std::time::Instant::now();
     s.run(steps).unwrap();
     eprintln!(
@@ -138,9 +156,16 @@ fn run(threads: usize, steps: u64) -> RunResult {
 
 #[test]
 fn one_and_two_threads_bit_identical() {
+    for hertz in [false, true] {
+        compare(hertz);
+    }
+}
+
+/// The linear law with rolling resistance, or Hertz–Mindlin with rolling and twisting moments.
+fn compare(hertz: bool) {
     let steps = 1000;
-    let a = run(1, steps);
-    let b = run(2, steps);
+    let a = run(1, steps, hertz);
+    let b = run(2, steps, hertz);
     assert!(a.pos_vel.len() >= 2000);
     assert!(a.n_inter >= 512, "too few interactions ({}) for the parallel path", a.n_inter);
     assert!(a.n_real >= 100, "too few real contacts ({})", a.n_real);

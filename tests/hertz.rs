@@ -111,7 +111,7 @@ fn sphere_wall_impact_with_the_wall_as_a_half_space() {
             // A material rejects an infinite modulus: use a practically rigid one.
             Err(_) => s.add_material(frict(7e20, nu, 0.0, rho)).unwrap(),
         };
-        s.add_wall(0.0, 2, 1, w).unwrap().0;
+        s.add_wall(0.0, 2, 1, w).unwrap();
         let b = s.add_sphere(Vec3::new(0.0, 0.0, r * 1.00001), r, m).unwrap().0;
         s.bodies[b].state.vel = Vec3::new(0.0, 0.0, -v);
         engines(
@@ -174,7 +174,7 @@ fn sliding_sphere_ends_rolling_at_five_sevenths() {
     let (e, nu, rho, r, v0): (Real, Real, Real, Real, Real) = (1e8, 0.3, 2500.0, 0.01, 0.5);
     let mut s: Scene<D3> = Scene::new();
     let m = s.add_material(frict(e, nu, 0.4, rho)).unwrap();
-    s.add_wall(0.0, 2, 1, m).unwrap().0;
+    s.add_wall(0.0, 2, 1, m).unwrap();
     let mass = rho * 4.0 / 3.0 * PI * r.powi(3);
     let kno = 4.0 / 3.0 * e / (2.0 * (1.0 - nu * nu)) * r.sqrt();
     let sag = (mass * 9.81 / kno).powf(2.0 / 3.0);
@@ -259,7 +259,7 @@ fn disk_on_wall_follows_the_sphere_law_in_2d() {
     let mut s: Scene<D2> = Scene::new();
     let m = s.add_material(frict(e, nu, 0.0, rho)).unwrap();
     let w = s.add_material(frict(7e25, 0.0, 0.0, rho)).unwrap();
-    s.add_wall(0.0, 1, 1, w).unwrap().0;
+    s.add_wall(0.0, 1, 1, w).unwrap();
     let b = s.add_disk(Vec2::new(0.0, r * 1.00001), r, 1.0, m).unwrap().0;
     s.bodies[b].state.vel = Vec2::new(0.0, -v);
     engines(
@@ -289,7 +289,7 @@ fn round_superellipsoid_is_the_sphere_limit() {
     k.frict.poisson = nu;
     k.frict.friction_angle = 0.3;
     let m = s.add_material(Material::Elastic(sudodem::material::MaterialKind::Superquadrics2, k.clone())).unwrap();
-    s.add_wall(0.0, 2, 1, m).unwrap().0;
+    s.add_wall(0.0, 2, 1, m).unwrap();
     let se = Superellipsoid::new(r, r, r, 1.0, 1.0).unwrap();
     let a = s.add_superellipsoid(se.clone(), Vec3::new(0.0, 0.0, 0.999 * r), Quat::identity(), m).unwrap().0;
     let b =
@@ -324,4 +324,48 @@ fn round_superellipsoid_is_the_sphere_limit() {
         seen += 1;
     }
     assert!(seen >= 3, "wall–superellipsoid, superellipsoid–sphere, ... contacts: {seen}");
+}
+
+/// GJK particles contact on their rounded margin: a cuboid resting on a wall gets the sphere law
+/// of the margin radius (R* = margin against a wall), a GJK ball (ball kernel) that of its radius.
+#[test]
+fn gjk_particles_contact_on_their_margin() {
+    use sudodem::shape::{Cuboid, GjkKernel, GjkParticle};
+    let (g, nu, margin) = (1e9, 0.25, 0.002);
+    let mut k = KnKsMat::default();
+    k.frict.young = 2.0 * g * (1.0 + nu);
+    k.frict.poisson = nu;
+    let mut s: Scene<D3> = Scene::new();
+    let m = s.add_material(Material::Elastic(sudodem::material::MaterialKind::GjkParticle2, k.clone())).unwrap();
+    s.add_wall(0.0, 2, 1, m).unwrap();
+    let cube = GjkParticle::new(GjkKernel::Cuboid(Cuboid::new(Vec3::new(0.01, 0.01, 0.01)).unwrap()), margin).unwrap();
+    let tilt = Quat::from_euler_angles(0.1, 0.2, 0.0);
+    let a = s.add_gjk_particle(cube, Vec3::new(0.0, 0.0, 0.01), tilt, m).unwrap().0;
+    let ball = GjkParticle::new(GjkKernel::Sphere(0.01), 0.003).unwrap();
+    let b = s.add_gjk_particle(ball, Vec3::new(0.1, 0.0, 0.0099), Quat::identity(), m).unwrap().0;
+    // Lower the tilted cube until its lowest corner is 1e-5 below the wall.
+    let low = s.bodies[a].shape.aabb(&s.bodies[a].state.pos, &s.bodies[a].state.ori).min.z;
+    s.bodies[a].state.pos.z -= low + 1e-5;
+    s.add_engine(Engine::ForceResetter);
+    s.add_engine(Engine::Collider(InsertionSortCollider::new(
+        vec![BoundFunctor(ShapeKind::GjkParticle), BoundFunctor(ShapeKind::Wall)],
+        -0.5,
+    )));
+    s.add_engine(Engine::InteractionLoop(InteractionLoop::new(
+        vec![GeomFunctor::WallGjkParticle, GeomFunctor::GjkParticle],
+        vec![PhysFunctor::HertzMindlin(HertzFamily::GjkParticle, MindlinParams::default())],
+        vec![LawFunctor::GjkParticle2],
+    )));
+    s.dt = 1e-9;
+    s.step().unwrap();
+    let el = sudodem::law::elliptic::PairElasticity::new(k.frict.young, nu, k.frict.young, nu);
+    for (id, r) in [(a, margin), (b, 0.01)] {
+        let i = s.interactions.list.iter().find(|i| i.id2 as usize == id && i.is_real()).expect("contact");
+        let c = i.contact.as_deref().unwrap();
+        let h = c.phys.hertz.as_deref().unwrap();
+        let want = el.spherical(r);
+        eprintln!("GJK #{id}: depth {:.3e}, kno {:.6e} vs {:.6e}", c.geom.depth, h.kno, want.kno);
+        assert!(rel(h.kno, want.kno) < 1e-12 && rel(h.kso, want.kso) < 1e-12);
+        assert!(rel(c.phys.kn * c.geom.depth, want.kno * c.geom.depth.powf(1.5)) < 1e-12);
+    }
 }

@@ -95,7 +95,7 @@ pub(crate) fn forces<D: Space>(
         }
         fs = fs * s;
     }
-    fs = fs - g.shear_inc * p.ks;
+    fs -= g.shear_inc * p.ks;
     let max_fs = p.tan_phi * if normal.cap_on_total { fn_el + fn_visc } else { fn_el };
     let fs2 = fs.norm2();
     p.sliding = fs2 > max_fs * max_fs;

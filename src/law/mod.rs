@@ -262,7 +262,7 @@ impl PhysFunctor {
             let rolling = (mp.krot > 0.0 || mp.ktwist > 0.0).then(|| RollingParams {
                 kr: mp.krot,
                 ktw: mp.ktwist,
-                roll_cap: (mp.eta > 0.0).then(|| mp.eta * r_mean),
+                roll_cap: (mp.eta > 0.0).then_some(mp.eta * r_mean),
                 twist_cap: Real::MAX,
             });
             let mut p = ContactPhys::new(
