@@ -70,16 +70,21 @@ type Accepts = fn(f64) -> bool;
 const UNSUPPORTED: &[(&str, Accepts)] =
     &[("aabbEnlargeFactor", |x| x <= 1.0), ("interactionDetectionFactor", |x| x == 1.0)];
 
+/// A functor's `label` keyword: a string that is a valid label.
+fn parse_label(v: &Bound<'_, PyAny>) -> PyResult<String> {
+    let label: String =
+        v.extract().map_err(|_| PyTypeError::new_err(format!("label must be a string, got {}", type_name(v))))?;
+    super::omega::check_label(v.py(), &label)?;
+    Ok(label)
+}
+
 fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
     let mut label = String::new();
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
             let name: String = k.extract()?;
             if name == "label" {
-                label = v
-                    .extract()
-                    .map_err(|_| PyTypeError::new_err(format!("label must be a string, got {}", type_name(&v))))?;
-                super::omega::check_label(kw.py(), &label)?;
+                label = parse_label(&v)?;
             } else if !allowed.contains(&name.as_str()) {
                 return Err(PyTypeError::new_err(format!("{class}() got an unexpected keyword argument '{name}'")));
             } else if let Some(ok) = UNSUPPORTED.iter().find(|(n, _)| *n == name).map(|(_, ok)| ok) {
@@ -415,10 +420,7 @@ fn mindlin_params(
     for (k, v) in kw.iter() {
         let name: String = k.extract()?;
         if name == "label" {
-            label = v
-                .extract()
-                .map_err(|_| PyTypeError::new_err(format!("label must be a string, got {}", type_name(&v))))?;
-            super::omega::check_label(kw.py(), &label)?;
+            label = parse_label(&v)?;
             continue;
         }
         if v.is_none() {
