@@ -122,6 +122,7 @@ impl<D: Space> Scene<D> {
                 MaterialKind::Superquadrics => PhysFunctor::Superquadrics,
                 MaterialKind::PolySuperellipsoid => PhysFunctor::PolySuperellipsoid,
                 MaterialKind::GjkParticle => PhysFunctor::GjkParticle,
+                MaterialKind::Superellipse => PhysFunctor::Superellipse,
                 MaterialKind::Superquadrics2 => {
                     PhysFunctor::HertzMindlin(HertzFamily::Superquadrics, Default::default())
                 }
@@ -129,6 +130,7 @@ impl<D: Space> Scene<D> {
                     PhysFunctor::HertzMindlin(HertzFamily::PolySuperellipsoid, Default::default())
                 }
                 MaterialKind::GjkParticle2 => PhysFunctor::HertzMindlin(HertzFamily::GjkParticle, Default::default()),
+                MaterialKind::Superellipse2 => PhysFunctor::HertzMindlin(HertzFamily::Superellipse, Default::default()),
             };
             if !phys.contains(&p) {
                 phys.push(p);
@@ -139,9 +141,11 @@ impl<D: Space> Scene<D> {
                 MaterialKind::Superquadrics => LawFunctor::Superquadrics,
                 MaterialKind::PolySuperellipsoid => LawFunctor::PolySuperellipsoid,
                 MaterialKind::GjkParticle => LawFunctor::GjkParticle,
+                MaterialKind::Superellipse => LawFunctor::Superellipse,
                 MaterialKind::Superquadrics2 => LawFunctor::Superquadrics2,
                 MaterialKind::PolySuperellipsoid2 => LawFunctor::PolySuperellipsoid2,
                 MaterialKind::GjkParticle2 => LawFunctor::GjkParticle2,
+                MaterialKind::Superellipse2 => LawFunctor::Superellipse2,
             };
             if !laws.iter().any(|l: &LawFunctor| l.is_hertz() == law.is_hertz()) {
                 laws.push(law);

@@ -100,6 +100,8 @@ pub enum Material {
     PolySuperellipsoid(KnKsMat),
     /// `GJKParticleMat`.
     GjkParticle(KnKsMat),
+    /// `SuperellipseMat` (2D superellipses; SudoDEM2D's name).
+    Superellipse(KnKsMat),
     /// `SuperquadricsMat2`, `PolySuperellipsoidMat2`, `GJKParticleMat2`: a [`KnKsMat`] whose
     /// `young` and `poisson` are the elastic constants of the Hertz–Mindlin law (`G`, `nu` in
     /// Python: `young = 2 G (1 + nu)`); the kind says which class.
@@ -119,12 +121,16 @@ pub enum MaterialKind {
     PolySuperellipsoid,
     /// `GJKParticleMat`.
     GjkParticle,
+    /// `SuperellipseMat` (2D).
+    Superellipse,
     /// `SuperquadricsMat2` (Hertz–Mindlin superellipsoids).
     Superquadrics2,
     /// `PolySuperellipsoidMat2` (Hertz–Mindlin poly-superellipsoids).
     PolySuperellipsoid2,
     /// `GJKParticleMat2` (Hertz–Mindlin GJK particles).
     GjkParticle2,
+    /// `SuperellipseMat2` (Hertz–Mindlin 2D superellipses).
+    Superellipse2,
 }
 
 impl MaterialKind {
@@ -136,14 +142,22 @@ impl MaterialKind {
             MaterialKind::Superquadrics => "SuperquadricsMat",
             MaterialKind::PolySuperellipsoid => "PolySuperellipsoidMat",
             MaterialKind::GjkParticle => "GJKParticleMat",
+            MaterialKind::Superellipse => "SuperellipseMat",
             MaterialKind::Superquadrics2 => "SuperquadricsMat2",
             MaterialKind::PolySuperellipsoid2 => "PolySuperellipsoidMat2",
             MaterialKind::GjkParticle2 => "GJKParticleMat2",
+            MaterialKind::Superellipse2 => "SuperellipseMat2",
         }
     }
     /// A material for the Hertz–Mindlin law of non-spherical shapes (`...Mat2`)?
     pub fn is_elastic(self) -> bool {
-        matches!(self, MaterialKind::Superquadrics2 | MaterialKind::PolySuperellipsoid2 | MaterialKind::GjkParticle2)
+        matches!(
+            self,
+            MaterialKind::Superquadrics2
+                | MaterialKind::PolySuperellipsoid2
+                | MaterialKind::GjkParticle2
+                | MaterialKind::Superellipse2
+        )
     }
 }
 
@@ -156,6 +170,7 @@ impl Material {
             Material::Superquadrics(_) => MaterialKind::Superquadrics,
             Material::PolySuperellipsoid(_) => MaterialKind::PolySuperellipsoid,
             Material::GjkParticle(_) => MaterialKind::GjkParticle,
+            Material::Superellipse(_) => MaterialKind::Superellipse,
             Material::Elastic(k, _) => *k,
         }
     }
@@ -167,6 +182,7 @@ impl Material {
             Material::Superquadrics(k)
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
+            | Material::Superellipse(k)
             | Material::Elastic(_, k) => &k.frict,
         }
     }
@@ -178,6 +194,7 @@ impl Material {
             Material::Superquadrics(k)
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
+            | Material::Superellipse(k)
             | Material::Elastic(_, k) => &mut k.frict,
         }
     }
@@ -189,6 +206,7 @@ impl Material {
             Material::Superquadrics(k)
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
+            | Material::Superellipse(k)
             | Material::Elastic(_, k) => Some((k.kn, k.ks)),
         }
     }

@@ -28,17 +28,7 @@ FEATURES = {
     "GlobalStiffnessTimeStepper": "automatic time stepping (set O.dt; utils.PWaveTimeStep() estimates it)",
     "SnapshotEngine": "the interactive viewer (use sudodem.snapshot or VTKRecorder)",
     # 2D
-    "SuperellipseMat": "2D superellipses",
-    "SuperellipseMat2": "2D superellipses",
-    "Superellipse": "2D superellipses",
-    "NewSuperellipse": "2D superellipses",
-    "NewSuperellipse_rot": "2D superellipses",
-    "Bo1_Superellipse_Aabb": "2D superellipses",
-    "Ig2_Superellipse_Superellipse_SuperellipseGeom": "2D superellipses",
-    "Ig2_Wall_Superellipse_SuperellipseGeom": "2D superellipses",
     "Ig2_Fwall_Superellipse_SuperellipseGeom": "2D superellipses",
-    "Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys": "2D superellipses",
-    "SuperellipseLaw": "2D superellipses",
     "Fwall": "finite 2D walls",
     "Bo1_Fwall_Aabb": "finite 2D walls",
     "Ig2_Fwall_Disk_ScGeom": "finite 2D walls",
@@ -47,7 +37,6 @@ FEATURES = {
 
 #: modules users import -> what they belong to
 MODULES = {
-    "_superellipse_utils": "2D superellipses",
     "_fem_utils": "flexible FE membranes",
     "ymport": "mesh/packing import (ymport)",
     "utilspost": "post-processing helpers (utilspost)",

@@ -1,5 +1,4 @@
-"""Placeholder: SudoDEM's `sudodem._superellipse_utils` is not yet available in sudodem; importing it raises
-`sudodem._missing.NotYetAvailableError` naming the feature."""
-from ._missing import MODULES, missing_module
-
-missing_module("sudodem._superellipse_utils", MODULES["_superellipse_utils"])
+"""SudoDEM2D's ``sudodem._superellipse_utils`` (2D superellipses): the module of
+:mod:`sudodem.dim2._superellipse_utils` (bodies for the 2D scene ``sudodem.dim2.O``)."""
+from .dim2._superellipse_utils import *  # noqa: F401,F403
+from .dim2._superellipse_utils import __all__  # noqa: F401

@@ -16,6 +16,7 @@ pub mod epa;
 pub mod gjk;
 pub mod hybrid;
 pub mod pcn;
+pub mod pcn2d;
 pub mod settings;
 pub mod smooth;
 mod sphere_sphere;
@@ -106,11 +107,14 @@ pub trait NarrowPhase<D: Dim> {
     ) -> (Option<Touch<D>>, Option<QueryStats>);
     /// Relative curvatures `(A, B)`, `A ≤ B`, of the two surfaces at a contact of `a` (body 1) and
     /// `b` with unit normal `normal` and surface points `p1`, `p2` ([`curvature`]).
+    #[allow(clippy::too_many_arguments)]
     fn relative_curvatures(
         a: &Self,
+        sa: &State<D>,
         pa: &Pose,
         p1: &D::V,
         b: &Self,
+        sb: &State<D>,
         pb: &Pose,
         p2: &D::V,
         normal: &D::V,
@@ -122,9 +126,11 @@ pub trait NarrowPhase<D: Dim> {
 impl NarrowPhase<D3> for Shape3 {
     fn relative_curvatures(
         a: &Self,
+        _: &State<D3>,
         pa: &Pose,
         p1: &Vec3,
         b: &Self,
+        _: &State<D3>,
         pb: &Pose,
         p2: &Vec3,
         normal: &Vec3,
@@ -187,17 +193,40 @@ impl NarrowPhase<D3> for Shape3 {
 
 impl NarrowPhase<D2> for Shape2 {
     /// Disks contact as spheres of their radius (the 2D Hertz law is the 3D sphere law, see
-    /// [`crate::law::hertz`]); walls are flat.
-    fn relative_curvatures(a: &Self, _: &Pose, _: &Vec2, b: &Self, _: &Pose, _: &Vec2, _: &Vec2) -> (Real, Real) {
-        let k = |s: &Shape2| match s {
+    /// [`crate::law::hertz`]); a superellipse as the sphere of its boundary's radius of curvature at
+    /// the contact point, clamped to [r_eq/CLAMP, CLAMP·r_eq] as in 3D ([`curvature::CLAMP`]);
+    /// walls are flat.
+    fn relative_curvatures(
+        a: &Self,
+        sa: &State<D2>,
+        _: &Pose,
+        p1: &Vec2,
+        b: &Self,
+        sb: &State<D2>,
+        _: &Pose,
+        p2: &Vec2,
+        _: &Vec2,
+    ) -> (Real, Real) {
+        let k = |s: &Shape2, st: &State<D2>, p: &Vec2| match s {
             Shape2::Disk(d) => 1.0 / d.radius,
-            _ => 0.0,
+            Shape2::Superellipse(e) => {
+                let x = st.ori.inverse() * (p - e.shape_origin(&st.pos, &st.ori));
+                let r_eq = e.equivalent_radius().unwrap_or(1.0);
+                let k = e.curvature(&x);
+                let (lo, hi) = (1.0 / (curvature::CLAMP * r_eq), curvature::CLAMP / r_eq);
+                if k.is_nan() {
+                    lo
+                } else {
+                    k.clamp(lo, hi)
+                }
+            }
+            Shape2::Wall(_) => 0.0,
         };
-        let h = 0.5 * (k(a) + k(b));
+        let h = 0.5 * (k(a, sa, p1) + k(b, sb, p2));
         (h, h)
     }
-    fn curvature_varies(_: &Self, _: &Self) -> bool {
-        false
+    fn curvature_varies(a: &Self, b: &Self) -> bool {
+        matches!(a, Shape2::Superellipse(_)) || matches!(b, Shape2::Superellipse(_))
     }
     #[inline]
     fn needs_pose(_: &Self) -> bool {
@@ -215,14 +244,31 @@ impl NarrowPhase<D2> for Shape2 {
         b: &Self,
         sb: &State<D2>,
         _: &support::Pose,
-        _q: &PairQuery<D2>,
+        q: &PairQuery<D2>,
     ) -> (Option<Touch<D2>>, Option<QueryStats>) {
-        let t = match (a, b) {
-            (Shape2::Disk(s1), Shape2::Disk(s2)) => sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos),
-            (Shape2::Wall(w), Shape2::Disk(s)) => wall_sphere::<D2>(w, &sa.pos, s.radius, &sb.pos),
-            _ => None,
-        };
-        (t, None)
+        let place = pcn2d::Placed2::of;
+        match (a, b) {
+            (Shape2::Disk(s1), Shape2::Disk(s2)) => (sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos), None),
+            (Shape2::Wall(w), Shape2::Disk(s)) => (wall_sphere::<D2>(w, &sa.pos, s.radius, &sb.pos), None),
+            (Shape2::Wall(w), Shape2::Superellipse(_)) => match place(b, sb) {
+                Some(pb) => (pcn2d::wall_pair(w, &sa.pos, &pb), None),
+                None => (None, None),
+            },
+            (Shape2::Superellipse(_), _) | (_, Shape2::Superellipse(_)) => match (place(a, sa), place(b, sb)) {
+                (Some(pa), Some(pb)) => {
+                    let (t, evals) = pcn2d::pair(&pa, &pb, q.warm);
+                    let stats = QueryStats {
+                        iterations: evals,
+                        support_calls: 2 * evals,
+                        converged: true,
+                        ..Default::default()
+                    };
+                    (t, Some(stats))
+                }
+                _ => (None, None),
+            },
+            _ => (None, None),
+        }
     }
 }
 

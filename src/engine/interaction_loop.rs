@@ -373,9 +373,11 @@ fn update_interaction<D: Space>(
     let curvatures = || {
         <D::Shape as NarrowPhase<D>>::relative_curvatures(
             &b1.shape,
+            &b1.state,
             pose(i.id1),
             &t.point1,
             &b2.shape,
+            &b2.state,
             pose(i.id2),
             &t.point2,
             &t.normal,

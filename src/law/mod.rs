@@ -50,6 +50,11 @@ pub enum GeomFunctor {
     FacetSuperquadrics,
     /// `Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom`.
     FacetPolySuperellipsoid,
+    /// `Ig2_Superellipse_Superellipse_SuperellipseGeom` (2D): a superellipse with a superellipse
+    /// or a disk, by the one-parameter PCN ([`crate::contact::pcn2d`]).
+    Superellipse,
+    /// `Ig2_Wall_Superellipse_SuperellipseGeom` (2D).
+    WallSuperellipse,
 }
 
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
@@ -85,6 +90,8 @@ impl GeomFunctor {
             GeomFunctor::FacetSphere => either(Facet, Sphere),
             GeomFunctor::FacetSuperquadrics => either(Facet, Superellipsoid),
             GeomFunctor::FacetPolySuperellipsoid => either(Facet, PolySuperellipsoid),
+            GeomFunctor::Superellipse => either(Superellipse, Superellipse) || either(Superellipse, Disk),
+            GeomFunctor::WallSuperellipse => either(Wall, Superellipse),
         }
     }
     /// The algorithm of the iterative functors (hybrid for the others, unused).
@@ -111,10 +118,12 @@ impl GeomFunctor {
             GeomFunctor::FacetSphere => "Ig2_Facet_Sphere_ScGeom",
             GeomFunctor::FacetSuperquadrics => "Ig2_Facet_Superquadrics_SuperquadricsGeom",
             GeomFunctor::FacetPolySuperellipsoid => "Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom",
+            GeomFunctor::Superellipse => "Ig2_Superellipse_Superellipse_SuperellipseGeom",
+            GeomFunctor::WallSuperellipse => "Ig2_Wall_Superellipse_SuperellipseGeom",
         }
     }
     /// Every geometry functor (the iterative ones with the hybrid algorithm).
-    pub const ALL: [GeomFunctor; 14] = [
+    pub const ALL: [GeomFunctor; 16] = [
         GeomFunctor::SphereSphere,
         GeomFunctor::WallSphere,
         GeomFunctor::DiskDisk,
@@ -129,6 +138,8 @@ impl GeomFunctor {
         GeomFunctor::FacetSphere,
         GeomFunctor::FacetSuperquadrics,
         GeomFunctor::FacetPolySuperellipsoid,
+        GeomFunctor::Superellipse,
+        GeomFunctor::WallSuperellipse,
     ];
     /// The functor a pair of kinds needs (for error messages).
     pub fn for_kinds(a: ShapeKind, b: ShapeKind) -> Option<GeomFunctor> {
@@ -148,6 +159,8 @@ pub enum HertzFamily {
     PolySuperellipsoid,
     /// `Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys`.
     GjkParticle,
+    /// `Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys` (2D).
+    Superellipse,
 }
 
 /// Physics functors: contact parameters from the two materials.
@@ -166,6 +179,9 @@ pub enum PhysFunctor {
     /// `Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys`: as [`PhysFunctor::PolySuperellipsoid`]
     /// (walls and facets unmixed).
     GjkParticle,
+    /// `Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys` (2D): as
+    /// [`PhysFunctor::PolySuperellipsoid`].
+    Superellipse,
     /// Hertz–Mindlin (Eq. 4, [`hertz`]): elastic constants from the materials' `young` and
     /// `poisson` (`G`, `nu` of the `...Mat2` materials), the smaller friction angle, damping and
     /// rolling from the parameters.
@@ -191,11 +207,13 @@ impl PhysFunctor {
             PhysFunctor::Superquadrics => "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys",
             PhysFunctor::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys",
             PhysFunctor::GjkParticle => "Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys",
+            PhysFunctor::Superellipse => "Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys",
             PhysFunctor::HertzMindlin(f, _) => match f {
                 HertzFamily::Frict => "Ip2_FrictMat_FrictMat_MindlinPhys",
                 HertzFamily::Superquadrics => "Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys",
                 HertzFamily::PolySuperellipsoid => "Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys",
                 HertzFamily::GjkParticle => "Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys",
+                HertzFamily::Superellipse => "Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys",
             },
         }
     }
@@ -207,7 +225,7 @@ impl PhysFunctor {
             PhysFunctor::HertzMindlin(..) => 1,
             PhysFunctor::PolySuperellipsoid => 3,
             PhysFunctor::Superquadrics => 4,
-            PhysFunctor::GjkParticle => 5,
+            PhysFunctor::GjkParticle | PhysFunctor::Superellipse => 5,
             PhysFunctor::Frict => 6,
         }
     }
@@ -228,7 +246,10 @@ impl PhysFunctor {
             }
             PhysFunctor::Frict => true,
             PhysFunctor::RolFrict => a == MaterialKind::RolFrict && b == MaterialKind::RolFrict,
-            PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle => {
+            PhysFunctor::Superquadrics
+            | PhysFunctor::PolySuperellipsoid
+            | PhysFunctor::GjkParticle
+            | PhysFunctor::Superellipse => {
                 let k = |m: MaterialKind| m != MaterialKind::Frict;
                 k(a) && k(b)
             }
@@ -277,7 +298,13 @@ impl PhysFunctor {
             p.hertz = Some(Box::new(HertzState::new(el, c, varying)));
             return p;
         }
-        if matches!(self, PhysFunctor::Superquadrics | PhysFunctor::PolySuperellipsoid | PhysFunctor::GjkParticle) {
+        if matches!(
+            self,
+            PhysFunctor::Superquadrics
+                | PhysFunctor::PolySuperellipsoid
+                | PhysFunctor::GjkParticle
+                | PhysFunctor::Superellipse
+        ) {
             let ((kn1, ks1), (kn2, ks2)) = (m1.stiffness().unwrap_or((0.0, 0.0)), m2.stiffness().unwrap_or((0.0, 0.0)));
             return if wall_first {
                 ContactPhys::new(kn1, ks1, f1.friction_angle.tan(), betan, betas, None, radii)
@@ -342,6 +369,10 @@ pub enum LawFunctor {
     PolySuperellipsoid2,
     /// `GJKParticleLaw2`: the same for GJK particles.
     GjkParticle2,
+    /// `SuperellipseLaw` (2D): the linear law on the superellipse contact geometry.
+    Superellipse,
+    /// `SuperellipseLaw2` (2D): the Hertz–Mindlin law on the superellipse contact geometry.
+    Superellipse2,
 }
 
 impl LawFunctor {
@@ -357,6 +388,8 @@ impl LawFunctor {
             LawFunctor::Superquadrics2 => "SuperquadricsLaw2",
             LawFunctor::PolySuperellipsoid2 => "PolySuperellipsoidLaw2",
             LawFunctor::GjkParticle2 => "GJKParticleLaw2",
+            LawFunctor::Superellipse => "SuperellipseLaw",
+            LawFunctor::Superellipse2 => "SuperellipseLaw2",
         }
     }
     /// Whether the rolling/twisting moments are applied.
@@ -375,6 +408,7 @@ impl LawFunctor {
                 | LawFunctor::Superquadrics2
                 | LawFunctor::PolySuperellipsoid2
                 | LawFunctor::GjkParticle2
+                | LawFunctor::Superellipse2
         )
     }
 }

@@ -148,6 +148,9 @@ impl PyBody {
             crate::shape::ShapeKind::GjkParticle => Py::new(py, super::gjk::PyGjkParticle { body: owner })?.into_any(),
             crate::shape::ShapeKind::Facet => Py::new(py, super::gjk::PyFacet { body: owner })?.into_any(),
             crate::shape::ShapeKind::Capsule => Py::new(py, super::capsule::PyCapsule { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Superellipse => {
+                Py::new(py, super::superellipse::PySuperellipse { body: owner })?.into_any()
+            }
         })
     }
     /// Material id in `O.materials`.

@@ -398,6 +398,42 @@ functor_class!(
     ["traceEnergy"]
 );
 
+functor_class!(
+    Bo1SuperellipseAabb,
+    "Bo1_Superellipse_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound(ShapeKind::Superellipse) },
+    []
+);
+functor_class!(
+    Ig2Superellipse,
+    "Ig2_Superellipse_Superellipse_SuperellipseGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::Superellipse) },
+    []
+);
+functor_class!(
+    Ig2WallSuperellipse,
+    "Ig2_Wall_Superellipse_SuperellipseGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::WallSuperellipse) },
+    []
+);
+functor_class!(
+    Ip2Superellipse,
+    "Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys",
+    PyPhysFunctor,
+    PyPhysFunctor { f: RPhys::Superellipse },
+    []
+);
+functor_class!(
+    SuperellipseLawPy,
+    "SuperellipseLaw",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::Superellipse) },
+    ["traceEnergy"]
+);
+
 /// Parse the keywords of a Hertz–Mindlin physics functor (see [`Ip2Mindlin`]).
 fn mindlin_params(
     class: &str,
@@ -557,6 +593,21 @@ mindlin_class!(
     GjkParticle,
     "`Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys()`: Hertz–Mindlin contacts of \
      `GJKParticleMat2` bodies on their rounded margins."
+);
+
+mindlin_class!(
+    Ip2SuperellipseHertz,
+    "Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys",
+    Superellipse,
+    "`Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys()`: Hertz–Mindlin contacts of 2D \
+     `SuperellipseMat2` bodies (the sphere law of the boundary's curvature radius at the contact)."
+);
+functor_class!(
+    SuperellipseLaw2Py,
+    "SuperellipseLaw2",
+    PyLawFunctor,
+    PyLawFunctor { f: Mutex::new(RLaw::Superellipse2) },
+    ["traceEnergy"]
 );
 
 /// `Law2_ScGeom_MindlinPhys_Mindlin(includeMoment=False, calcEnergy=False, neverErase=False,

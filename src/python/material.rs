@@ -50,6 +50,22 @@ pub struct PyPolySuperellipsoidMat;
 #[pyclass(name = "GJKParticleMat", module = "sudodem._core", extends = PyMaterial, subclass)]
 pub struct PyGjkParticleMat;
 
+/// `SuperellipseMat(Kn=1e8, Ks=1e5, frictionAngle=0.5, betan=0, betas=0, density=1000, label='')`:
+/// linear contact stiffnesses for 2D superellipses (SudoDEM2D's name).
+#[pyclass(name = "SuperellipseMat", module = "sudodem._core", extends = PyMaterial, subclass)]
+pub struct PySuperellipseMat;
+
+#[pymethods]
+impl PySuperellipseMat {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let (m, label) = from_kwargs(Material::Superellipse(KnKsMat::default()), kwargs, "SuperellipseMat")?;
+        Ok(PyClassInitializer::from(PyMaterial { inner: Mutex::new(MatInner::Detached(m, label)) })
+            .add_subclass(PySuperellipseMat))
+    }
+}
+
 /// `SuperquadricsMat2(G=29e9, nu=0.15, Kn, Ks, frictionAngle, betan, betas, density, label)`:
 /// shear modulus and Poisson's ratio for the Hertz–Mindlin law of superellipsoids
 /// (`Ip2_SuperquadricsMat2_SuperquadricsMat2_HertzMindlinPhys`, Eq. 4).
@@ -60,6 +76,11 @@ pub struct PySuperquadricsMat2;
 /// (`Ip2_PolySuperellipsoidMat2_PolySuperellipsoidMat2_HertzMindlinPhys`).
 #[pyclass(name = "PolySuperellipsoidMat2", module = "sudodem._core", extends = PyPolySuperellipsoidMat)]
 pub struct PyPolySuperellipsoidMat2;
+
+/// `SuperellipseMat2(G=29e9, nu=0.15, ...)`: as `SuperquadricsMat2`, for 2D superellipses
+/// (`Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys`).
+#[pyclass(name = "SuperellipseMat2", module = "sudodem._core", extends = PySuperellipseMat)]
+pub struct PySuperellipseMat2;
 
 /// `GJKParticleMat2(G=29e9, nu=0.15, ...)`: as `SuperquadricsMat2`, for GJK particles
 /// (`Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys`: Hertz on the rounded margin).
@@ -85,7 +106,10 @@ fn attrs_of(m: &Material) -> Vec<&'static str> {
     match m {
         Material::Frict(_) => FRICT_ATTRS.to_vec(),
         Material::RolFrict(_) => FRICT_ATTRS.iter().chain(ROL_ATTRS).copied().collect(),
-        Material::Superquadrics(_) | Material::PolySuperellipsoid(_) | Material::GjkParticle(_) => KNKS_ATTRS.to_vec(),
+        Material::Superquadrics(_)
+        | Material::PolySuperellipsoid(_)
+        | Material::GjkParticle(_)
+        | Material::Superellipse(_) => KNKS_ATTRS.to_vec(),
         Material::Elastic(..) => ELASTIC_ATTRS.to_vec(),
     }
 }
@@ -119,7 +143,10 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
                 "etaTwist" => r.eta_twist,
                 _ => return None,
             },
-            Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) => match name {
+            Material::Superquadrics(k)
+            | Material::PolySuperellipsoid(k)
+            | Material::GjkParticle(k)
+            | Material::Superellipse(k) => match name {
                 "Kn" => k.kn,
                 "Ks" => k.ks,
                 _ => return None,
@@ -167,7 +194,11 @@ fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
         }
         return true;
     }
-    if let Material::Superquadrics(k) | Material::PolySuperellipsoid(k) | Material::GjkParticle(k) = m {
+    if let Material::Superquadrics(k)
+    | Material::PolySuperellipsoid(k)
+    | Material::GjkParticle(k)
+    | Material::Superellipse(k) = m
+    {
         match name {
             "Kn" => k.kn = v,
             "Ks" => k.ks = v,
@@ -229,6 +260,7 @@ fn from_kwargs(mut m: Material, kwargs: Option<&Bound<'_, PyDict>>, class: &str)
                     Material::Superquadrics(_)
                         | Material::PolySuperellipsoid(_)
                         | Material::GjkParticle(_)
+                        | Material::Superellipse(_)
                         | Material::Elastic(..)
                 )
             {
@@ -323,6 +355,7 @@ macro_rules! elastic_material {
 elastic_material!(PySuperquadricsMat2, PySuperquadricsMat, Superquadrics2, "SuperquadricsMat2");
 elastic_material!(PyPolySuperellipsoidMat2, PyPolySuperellipsoidMat, PolySuperellipsoid2, "PolySuperellipsoidMat2");
 elastic_material!(PyGjkParticleMat2, PyGjkParticleMat, GjkParticle2, "GJKParticleMat2");
+elastic_material!(PySuperellipseMat2, PySuperellipseMat, Superellipse2, "SuperellipseMat2");
 
 impl PyMaterial {
     /// Run `f` on the material data (locking the scene for attached materials).
@@ -364,6 +397,9 @@ impl PyMaterial {
             Material::GjkParticle(_) => {
                 Py::new(py, PyClassInitializer::from(base).add_subclass(PyGjkParticleMat))?.into_any()
             }
+            Material::Superellipse(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PySuperellipseMat))?.into_any()
+            }
             Material::Elastic(k, _) => {
                 let b = PyClassInitializer::from(base);
                 match k {
@@ -373,6 +409,9 @@ impl PyMaterial {
                     }
                     MaterialKind::GjkParticle2 => {
                         Py::new(py, b.add_subclass(PyGjkParticleMat).add_subclass(PyGjkParticleMat2))?.into_any()
+                    }
+                    MaterialKind::Superellipse2 => {
+                        Py::new(py, b.add_subclass(PySuperellipseMat).add_subclass(PySuperellipseMat2))?.into_any()
                     }
                     _ => Py::new(py, b.add_subclass(PySuperquadricsMat).add_subclass(PySuperquadricsMat2))?.into_any(),
                 }

@@ -116,6 +116,7 @@ pub mod mass;
 mod poly_superellipsoid;
 pub mod polyhedron;
 mod sphere;
+mod superellipse;
 mod superellipsoid;
 pub mod traits;
 mod wall;
@@ -130,6 +131,7 @@ pub use mass::MassProperties;
 pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
 pub use polyhedron::ConvexPolyhedron;
 pub use sphere::Sphere;
+pub use superellipse::Superellipse;
 pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
 pub use traits::{solid_aabb, ContactClass, Convex3, ShapeGeometry, Solid, SupportMap};
 pub use wall::Wall;
@@ -194,6 +196,8 @@ shape_kinds! {
     Facet => "Facet", "Bo1_Facet_Aabb", boundary: true;
     /// A capsule: a segment swept by a ball (3D; an extension, not a SudoDEM shape).
     Capsule => "Capsule", "Bo1_Capsule_Aabb", boundary: false;
+    /// A superellipse or poly-superellipse (2D).
+    Superellipse => "Superellipse", "Bo1_Superellipse_Aabb", boundary: false;
 }
 
 impl ShapeKind {
@@ -318,6 +322,8 @@ shapes! {
         Disk(Sphere),
         /// Infinite axis-aligned line.
         Wall(Wall),
+        /// Superellipse or poly-superellipse (Eqs. 10–11); boxed so that disk bodies stay small.
+        Superellipse(Superellipse) boxed 1,
     }
 }
 
@@ -350,6 +356,7 @@ impl Shape2 {
     pub fn scaled(&self, k: Real) -> Result<Self, crate::error::SimError> {
         match self {
             Shape2::Disk(s) => Ok(Shape2::Disk(s.scaled(k)?)),
+            Shape2::Superellipse(s) => Ok(Shape2::from(s.scaled(k)?)),
             Shape2::Wall(_) => Err(not_scalable(ShapeKind::Wall)),
         }
     }
@@ -429,6 +436,7 @@ impl ParticleVolume for Shape2 {
         match self {
             Shape2::Disk(s) => s.area(),
             Shape2::Wall(_) => 0.0,
+            Shape2::Superellipse(s) => s.area(),
         }
     }
 }

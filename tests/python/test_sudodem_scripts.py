@@ -136,10 +136,9 @@ def test_2d_launcher_maps_sudodem_to_the_2d_package(tmp_path):
         "from sudodem import utils\n"
         "import sudodem.qt\n"
         "out = {'utils': utils.__name__, 'sudodem': sudodem.__name__, 'div': sudodem.qt.Gl1_Wall.div}\n"
-        "try:\n"
-        "    from sudodem._superellipse_utils import *\n"
-        "except NotImplementedError as e:\n"
-        "    out['superellipse'] = str(e)\n"
+        "from sudodem._superellipse_utils import *\n"
+        "b = NewSuperellipse(0.75, 0.5, 1.0, O.materials.append(SuperellipseMat()))\n"
+        "out['superellipse'] = [type(b.shape).__name__, b.shape.getArea(), b.state.mass]\n"
         "try:\n"
         "    PeriTriaxController(dynCell=True, z_dim=0.075, goal=(-1e5, -1e5), stressMask=3)\n"
         "except NotImplementedError as e:\n"
@@ -155,7 +154,9 @@ def test_2d_launcher_maps_sudodem_to_the_2d_package(tmp_path):
     assert r.returncode == 0, r.stderr
     out = json.loads((tmp_path / "results.json").read_text())
     assert out["utils"] == "sudodem.dim2.utils" and out["sudodem"] == "sudodem.dim2" and out["div"] == 20
-    assert "sudodem._superellipse_utils is not yet available" in out["superellipse"]
+    assert out["superellipse"][0] == "Superellipse"
+    assert out["superellipse"][1] == pytest.approx(math.pi * 0.75 * 0.5, rel=1e-12)
+    assert out["superellipse"][2] == pytest.approx(1000 * math.pi * 0.75 * 0.5, rel=1e-12)
     assert "PeriTriaxController is not yet available" in out["peri"]
     assert "the 2D scene needs 2" in out["gravity"]
 

@@ -9,6 +9,9 @@ from .._core import (
     Ip2_FrictMat_FrictMat_FrictPhys, Ip2_RolFrictMat_RolFrictMat_RolFrictPhys,
     Law2_ScGeom_FrictPhys_CundallStrack, RollingResistanceLaw,
     Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
+    Superellipse, SuperellipseMat, Bo1_Superellipse_Aabb, Ig2_Superellipse_Superellipse_SuperellipseGeom,
+    Ig2_Wall_Superellipse_SuperellipseGeom, Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys, SuperellipseLaw,
+    contact2d, SuperellipseMat2, Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys, SuperellipseLaw2,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
     TranslationEngine, RotationEngine, ForceEngine,
     HarmonicMotionEngine, HarmonicRotationEngine, HelixEngine, CombinedKinematicEngine, StepDisplacer,
@@ -21,6 +24,10 @@ from ..minieigen import Vector6, Vector2i, Vector3i, Vector6i, Matrix2, Matrix3,
 
 #: The 2D simulation.
 O = Omega(2)
+#: SudoDEM2D's records of superellipse contacts: the same views as disks'.
+SuperellipseGeom, SuperellipsePhys = ScGeom, FrictPhys
+from . import _superellipse_utils  # noqa: E402
+from ._superellipse_utils import NewSuperellipse, NewSuperellipse_rot, NewPolySuperellipse, NewPolySuperellipse_rot  # noqa: E402
 #: The Hertz–Mindlin record (the same view as FrictPhys, with kno, kso, usElastic, usTotal, radius).
 MindlinPhys = FrictPhys
 
@@ -45,6 +52,11 @@ __all__ = [
     "Ip2_FrictMat_FrictMat_FrictPhys", "Ip2_RolFrictMat_RolFrictMat_RolFrictPhys",
     "Law2_ScGeom_FrictPhys_CundallStrack", "RollingResistanceLaw",
     "Ip2_FrictMat_FrictMat_MindlinPhys", "Law2_ScGeom_MindlinPhys_Mindlin", "MindlinPhys",
+    "Superellipse", "SuperellipseMat", "Bo1_Superellipse_Aabb", "Ig2_Superellipse_Superellipse_SuperellipseGeom",
+    "Ig2_Wall_Superellipse_SuperellipseGeom", "Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys", "SuperellipseLaw",
+    "SuperellipseGeom", "SuperellipsePhys", "contact2d", "_superellipse_utils",
+    "SuperellipseMat2", "Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys", "SuperellipseLaw2",
+    "NewSuperellipse", "NewSuperellipse_rot", "NewPolySuperellipse", "NewPolySuperellipse_rot",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
     "TranslationEngine", "RotationEngine", "ForceEngine",
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
