@@ -218,3 +218,13 @@ def test_triaxial_consolidation_then_undrained_and_drained_shear_from_the_saved_
     assert max(abs(row[5]) for row in sh["2"]["rows"]) < 1e-12
     for s in sh["1"]["stress"][:2]:                    # drained: lateral stress held
         assert s == pytest.approx(1e5, rel=0.02)
+
+
+def test_2d_ellipse_layers_in_sudodem2d_style(tmp_path):
+    res = run_script("ellipse_layers.py", tmp_path, launcher="sudodem2d")
+    assert res["n"] == 60 and res["dead"] is True  # the runner killed itself at 60 bodies
+    assert res["area"] == pytest.approx(math.pi * 0.3 * 0.2, rel=1e-12)
+    assert res["mass"] == pytest.approx(2650 * math.pi * 0.3 * 0.2, rel=1e-12)
+    assert res["finite"] and res["inside"]
+    # resting on the floor: no ellipse deeper than its semi-minor axis minus a small overlap
+    assert res["ymin"] > 0.19 and res["contacts"] > 60 and res["vmax"] < 0.05
