@@ -28,11 +28,6 @@ FEATURES = {
     "GlobalStiffnessTimeStepper": "automatic time stepping (set O.dt; utils.PWaveTimeStep() estimates it)",
     "SnapshotEngine": "the interactive viewer (use sudodem.snapshot or VTKRecorder)",
     # 2D
-    "Ig2_Fwall_Superellipse_SuperellipseGeom": "2D superellipses",
-    "Fwall": "finite 2D walls",
-    "Bo1_Fwall_Aabb": "finite 2D walls",
-    "Ig2_Fwall_Disk_ScGeom": "finite 2D walls",
-    "fwall": "finite 2D walls",
 }
 
 #: modules users import -> what they belong to

@@ -220,7 +220,7 @@ impl NarrowPhase<D2> for Shape2 {
                     k.clamp(lo, hi)
                 }
             }
-            Shape2::Wall(_) => 0.0,
+            Shape2::Wall(_) | Shape2::Fwall(_) => 0.0,
         };
         let h = 0.5 * (k(a, sa, p1) + k(b, sb, p2));
         (h, h)
@@ -250,6 +250,10 @@ impl NarrowPhase<D2> for Shape2 {
         match (a, b) {
             (Shape2::Disk(s1), Shape2::Disk(s2)) => (sphere_sphere::<D2>(s1.radius, &sa.pos, s2.radius, &sb.pos), None),
             (Shape2::Wall(w), Shape2::Disk(s)) => (wall_sphere::<D2>(w, &sa.pos, s.radius, &sb.pos), None),
+            (Shape2::Fwall(f), Shape2::Disk(d)) => {
+                let [v1, v2] = f.vertices(&sa.pos, &sa.ori);
+                (pcn2d::segment_disk(&v1, &v2, &sb.pos, d.radius), None)
+            }
             (Shape2::Wall(w), Shape2::Superellipse(_)) => match place(b, sb) {
                 Some(pb) => (pcn2d::wall_pair(w, &sa.pos, &pb), None),
                 None => (None, None),

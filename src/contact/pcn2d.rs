@@ -29,6 +29,8 @@ pub enum Placed2<'a> {
     Disk(Vec2, Real),
     /// A (poly-)superellipse: the shape, its frame's origin and rotation.
     Superellipse(&'a Superellipse, Vec2, UnitComplex<Real>),
+    /// A segment (a finite wall): its two world vertices.
+    Segment(Vec2, Vec2),
 }
 
 impl<'a> Placed2<'a> {
@@ -39,6 +41,10 @@ impl<'a> Placed2<'a> {
             crate::shape::Shape2::Superellipse(e) => {
                 Some(Placed2::Superellipse(e, e.shape_origin(&st.pos, &st.ori), st.ori))
             }
+            crate::shape::Shape2::Fwall(f) => {
+                let [a, b] = f.vertices(&st.pos, &st.ori);
+                Some(Placed2::Segment(a, b))
+            }
             crate::shape::Shape2::Wall(_) => None,
         }
     }
@@ -48,6 +54,13 @@ impl<'a> Placed2<'a> {
         match self {
             Placed2::Disk(c, r) => c + n * *r,
             Placed2::Superellipse(s, o, q) => s.world_support(o, q, n),
+            Placed2::Segment(a, b) => {
+                if n.dot(a) >= n.dot(b) {
+                    *a
+                } else {
+                    *b
+                }
+            }
         }
     }
     /// A point inside the shape (its centre).
@@ -55,6 +68,7 @@ impl<'a> Placed2<'a> {
         match self {
             Placed2::Disk(c, _) => *c,
             Placed2::Superellipse(s, o, q) => o + q * s.centroid(),
+            Placed2::Segment(a, b) => 0.5 * (a + b),
         }
     }
     /// Equivalent radius (for the rolling law).
@@ -62,6 +76,7 @@ impl<'a> Placed2<'a> {
         match self {
             Placed2::Disk(_, r) => *r,
             Placed2::Superellipse(s, _, _) => (s.area() / std::f64::consts::PI).sqrt(),
+            Placed2::Segment(a, b) => 0.5 * (b - a).norm(),
         }
     }
 }
@@ -226,4 +241,21 @@ pub fn wall_pair(w: &Wall, pw: &Vec2, b: &Placed2) -> Option<Touch<D2>> {
     p1[k] = pw[k];
     let r = b.radius();
     Some(Touch { normal, depth, point1: p1, point2: p2, contact_point: (p1 + p2) * 0.5, radii: [r, r] })
+}
+
+/// Contact of a segment wall (body 1, vertices `a`, `b`) with a disk (centre `c`, radius `r`): the
+/// normal from the closest point of the segment to the centre, on either side.
+pub fn segment_disk(a: &Vec2, b: &Vec2, c: &Vec2, r: Real) -> Option<Touch<D2>> {
+    let ab = b - a;
+    let t = ((c - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+    let q = a + ab * t;
+    let d = c - q;
+    let dist = d.norm();
+    let depth = r - dist;
+    if !(depth > 0.0) || dist == 0.0 {
+        return None;
+    }
+    let normal = d / dist;
+    let point2 = c - normal * r;
+    Some(Touch { normal, depth, point1: q, point2, contact_point: (q + point2) * 0.5, radii: [r, r] })
 }

@@ -55,6 +55,10 @@ pub enum GeomFunctor {
     Superellipse,
     /// `Ig2_Wall_Superellipse_SuperellipseGeom` (2D).
     WallSuperellipse,
+    /// `Ig2_Fwall_Disk_ScGeom` (2D): a finite wall with a disk.
+    FwallDisk,
+    /// `Ig2_Fwall_Superellipse_SuperellipseGeom` (2D): a finite wall with a superellipse.
+    FwallSuperellipse,
 }
 
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
@@ -92,6 +96,8 @@ impl GeomFunctor {
             GeomFunctor::FacetPolySuperellipsoid => either(Facet, PolySuperellipsoid),
             GeomFunctor::Superellipse => either(Superellipse, Superellipse) || either(Superellipse, Disk),
             GeomFunctor::WallSuperellipse => either(Wall, Superellipse),
+            GeomFunctor::FwallDisk => either(Fwall, Disk),
+            GeomFunctor::FwallSuperellipse => either(Fwall, Superellipse),
         }
     }
     /// The algorithm of the iterative functors (hybrid for the others, unused).
@@ -120,10 +126,12 @@ impl GeomFunctor {
             GeomFunctor::FacetPolySuperellipsoid => "Ig2_Facet_PolySuperellipsoid_PolySuperellipsoidGeom",
             GeomFunctor::Superellipse => "Ig2_Superellipse_Superellipse_SuperellipseGeom",
             GeomFunctor::WallSuperellipse => "Ig2_Wall_Superellipse_SuperellipseGeom",
+            GeomFunctor::FwallDisk => "Ig2_Fwall_Disk_ScGeom",
+            GeomFunctor::FwallSuperellipse => "Ig2_Fwall_Superellipse_SuperellipseGeom",
         }
     }
     /// Every geometry functor (the iterative ones with the hybrid algorithm).
-    pub const ALL: [GeomFunctor; 16] = [
+    pub const ALL: [GeomFunctor; 18] = [
         GeomFunctor::SphereSphere,
         GeomFunctor::WallSphere,
         GeomFunctor::DiskDisk,
@@ -140,6 +148,8 @@ impl GeomFunctor {
         GeomFunctor::FacetPolySuperellipsoid,
         GeomFunctor::Superellipse,
         GeomFunctor::WallSuperellipse,
+        GeomFunctor::FwallDisk,
+        GeomFunctor::FwallSuperellipse,
     ];
     /// The functor a pair of kinds needs (for error messages).
     pub fn for_kinds(a: ShapeKind, b: ShapeKind) -> Option<GeomFunctor> {

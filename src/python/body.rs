@@ -148,6 +148,7 @@ impl PyBody {
             crate::shape::ShapeKind::GjkParticle => Py::new(py, super::gjk::PyGjkParticle { body: owner })?.into_any(),
             crate::shape::ShapeKind::Facet => Py::new(py, super::gjk::PyFacet { body: owner })?.into_any(),
             crate::shape::ShapeKind::Capsule => Py::new(py, super::capsule::PyCapsule { body: owner })?.into_any(),
+            crate::shape::ShapeKind::Fwall => Py::new(py, super::fwall::PyFwall { body: owner })?.into_any(),
             crate::shape::ShapeKind::Superellipse => {
                 Py::new(py, super::superellipse::PySuperellipse { body: owner })?.into_any()
             }
@@ -535,7 +536,7 @@ pub fn finish_body<D: Space>(
 fn check_mass<D: Space>(b: &Body<D>) -> PyResult<()> {
     use crate::shape::ShapeGeometry;
     let k = b.shape.kind();
-    if matches!(k, crate::shape::ShapeKind::Wall | crate::shape::ShapeKind::Facet) {
+    if k.is_boundary() {
         return Ok(());
     }
     let st = &b.state;

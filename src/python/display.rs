@@ -120,6 +120,8 @@ shape_display!(super::superquadrics::PyPolySuperellipsoid);
 shape_display!(super::gjk::PyGjkParticle);
 shape_display!(super::gjk::PyFacet);
 shape_display!(super::capsule::PyCapsule);
+shape_display!(super::superellipse::PySuperellipse);
+shape_display!(super::fwall::PyFwall);
 serializable!(super::body::PyBody);
 serializable!(super::body::PyState);
 serializable!(super::material::PyMaterial);

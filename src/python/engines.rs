@@ -405,6 +405,21 @@ functor_class!(
     PyBoundFunctor { f: RBound(ShapeKind::Superellipse) },
     []
 );
+functor_class!(Bo1FwallAabb, "Bo1_Fwall_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Fwall) }, []);
+functor_class!(
+    Ig2FwallDisk,
+    "Ig2_Fwall_Disk_ScGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FwallDisk) },
+    []
+);
+functor_class!(
+    Ig2FwallSuperellipse,
+    "Ig2_Fwall_Superellipse_SuperellipseGeom",
+    PyGeomFunctor,
+    PyGeomFunctor { f: Mutex::new(RGeom::FwallSuperellipse) },
+    []
+);
 functor_class!(
     Ig2Superellipse,
     "Ig2_Superellipse_Superellipse_SuperellipseGeom",

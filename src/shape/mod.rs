@@ -111,6 +111,7 @@ mod cone;
 mod cuboid;
 mod cylinder;
 mod facet;
+mod fwall;
 mod gjk_particle;
 pub mod mass;
 mod poly_superellipsoid;
@@ -126,6 +127,7 @@ pub use cone::Cone;
 pub use cuboid::Cuboid;
 pub use cylinder::Cylinder;
 pub use facet::Facet;
+pub use fwall::Fwall;
 pub use gjk_particle::{GjkKernel, GjkParticle};
 pub use mass::MassProperties;
 pub use poly_superellipsoid::{PolySuperellipsoid, PolySuperellipsoidSpec};
@@ -198,6 +200,8 @@ shape_kinds! {
     Capsule => "Capsule", "Bo1_Capsule_Aabb", boundary: false;
     /// A superellipse or poly-superellipse (2D).
     Superellipse => "Superellipse", "Bo1_Superellipse_Aabb", boundary: false;
+    /// A finite segment wall (2D boundary; SudoDEM2D's `Fwall`).
+    Fwall => "Fwall", "Bo1_Fwall_Aabb", boundary: true;
 }
 
 impl ShapeKind {
@@ -324,6 +328,8 @@ shapes! {
         Wall(Wall),
         /// Superellipse or poly-superellipse (Eqs. 10–11); boxed so that disk bodies stay small.
         Superellipse(Superellipse) boxed 1,
+        /// Finite segment wall (a fixed boundary).
+        Fwall(Fwall),
     }
 }
 
@@ -358,6 +364,7 @@ impl Shape2 {
             Shape2::Disk(s) => Ok(Shape2::Disk(s.scaled(k)?)),
             Shape2::Superellipse(s) => Ok(Shape2::from(s.scaled(k)?)),
             Shape2::Wall(_) => Err(not_scalable(ShapeKind::Wall)),
+            Shape2::Fwall(_) => Err(not_scalable(ShapeKind::Fwall)),
         }
     }
 }
@@ -437,6 +444,7 @@ impl ParticleVolume for Shape2 {
             Shape2::Disk(s) => s.area(),
             Shape2::Wall(_) => 0.0,
             Shape2::Superellipse(s) => s.area(),
+            Shape2::Fwall(_) => 0.0,
         }
     }
 }

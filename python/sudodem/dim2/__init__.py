@@ -11,7 +11,7 @@ from .._core import (
     Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
     Superellipse, SuperellipseMat, Bo1_Superellipse_Aabb, Ig2_Superellipse_Superellipse_SuperellipseGeom,
     Ig2_Wall_Superellipse_SuperellipseGeom, Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys, SuperellipseLaw,
-    contact2d, SuperellipseMat2, Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys, SuperellipseLaw2,
+    contact2d, Fwall, Bo1_Fwall_Aabb, Ig2_Fwall_Disk_ScGeom, Ig2_Fwall_Superellipse_SuperellipseGeom, SuperellipseMat2, Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys, SuperellipseLaw2,
     Engine, ForceResetter, InsertionSortCollider, InteractionLoop, NewtonIntegrator, PyRunner,
     TranslationEngine, RotationEngine, ForceEngine,
     HarmonicMotionEngine, HarmonicRotationEngine, HelixEngine, CombinedKinematicEngine, StepDisplacer,
@@ -32,7 +32,7 @@ from ._superellipse_utils import NewSuperellipse, NewSuperellipse_rot, NewPolySu
 MindlinPhys = FrictPhys
 
 from . import utils  # noqa: E402
-from .utils import disk, wall, unbalancedForce, kineticEnergy, defaultMaterial, setContactFriction, calm, PWaveTimeStep  # noqa: E402
+from .utils import disk, wall, fwall, unbalancedForce, kineticEnergy, defaultMaterial, setContactFriction, calm, PWaveTimeStep  # noqa: E402
 from .. import qt, plot  # noqa: E402
 from .._missing import NotYetAvailableError, placeholders as _placeholders  # noqa: E402
 import sys as _sys  # noqa: E402
@@ -56,6 +56,7 @@ __all__ = [
     "Ig2_Wall_Superellipse_SuperellipseGeom", "Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys", "SuperellipseLaw",
     "SuperellipseGeom", "SuperellipsePhys", "contact2d", "_superellipse_utils",
     "SuperellipseMat2", "Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys", "SuperellipseLaw2",
+    "Fwall", "Bo1_Fwall_Aabb", "Ig2_Fwall_Disk_ScGeom", "Ig2_Fwall_Superellipse_SuperellipseGeom", "fwall",
     "NewSuperellipse", "NewSuperellipse_rot", "NewPolySuperellipse", "NewPolySuperellipse_rot",
     "Engine", "ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator", "PyRunner",
     "TranslationEngine", "RotationEngine", "ForceEngine",

@@ -4,7 +4,7 @@ from .._common import defaultMaterial, randomColor, resolve_material
 from .. import _args as _a
 from .._missing import placeholder as _placeholder
 
-__all__ = ["disk", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "setContactFriction",
+__all__ = ["fwall", "disk", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "setContactFriction",
            "calm", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep", "getStress2D", "getVoidRatio2D", "getParticleVolume2D", "getFabricTensorCN2D",
            "getFabricTensorPO2D"]
 
@@ -28,6 +28,16 @@ def wall(position, axis, sense=0, color=None, material=-1, mask=1):
     mat = resolve_material(_O(), material)
     return _core._wall(position, _a.integer("axis", axis, 0, 1), _a.integer("sense", sense, -1, 1), mat, 2,
                        _a.mask(mask), _a.color(color))
+
+
+def fwall(vertex1, vertex2, dynamic=None, fixed=True, color=None, material=-1, mask=1, wire=False, highlight=False):
+    """SudoDEM2D's finite wall: the segment from ``vertex1`` to ``vertex2`` (fixed), interacting on
+    both sides; ``b.shape.normal`` is ``vertex2 - vertex1`` turned by +90°."""
+    mat = resolve_material(_O(), material)
+    b = _core._fwall(vertex1, vertex2, mat, _a.optional_boolean("dynamic", dynamic), _a.boolean("fixed", fixed),
+                     _a.mask(mask), _a.color(color))
+    b.shape.wire, b.shape.highlight = _a.boolean("wire", wire), _a.boolean("highlight", highlight)
+    return b
 
 
 def unbalancedForce(useMaxForce=False):
