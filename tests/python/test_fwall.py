@@ -105,9 +105,9 @@ def test_checkpoint_of_a_2d_superellipse_scene_restores_the_run(tmp_path):
     m = O.materials.append(dim2.SuperellipseMat(Kn=1e6, Ks=5e5, frictionAngle=0.5, density=2000, betan=0.3, label="m"))
     O.bodies.append(dim2.utils.fwall((-1, 0), (1, -0.2), material=m))
     for k in range(4):
-        b = se.NewPolySuperellipse(0.6, [0.05, 0.03, 0.03, 0.02], m, rotate=True)
+        b = se.NewPolySuperellipse_rot(0.6, [0.05, 0.03, 0.03, 0.02], m, -0.0997)  # along the slope
         x = -0.5 + 0.3 * k
-        b.state.pos = (x, -0.1 * (x + 1) + 0.032)
+        b.state.pos = (x, -0.1 * (x + 1) + 0.03)  # the lowest point about 6 mm above the wall
         O.bodies.append(b)
     O.engines = _engines(damping=0.1)
     O.dt = 2e-5
