@@ -1,17 +1,21 @@
 # A 2D packing of superellipses falling into a box, in the style of SudoDEM2D's packingEllipses.py
 # (our own script): layers of NewSuperellipse(0.75, 0.5, eps) with random orientations drop into a
 # box 20 wide and settle under gravity.
-#   sudodem2d -x examples/superellipse_packing_2d.py [outdir] [eps] [steps]
-# eps = 1: ellipses of aspect 1.5; eps = 0.5: rounded rectangles; eps = 1.5: pointed shapes.
+#   sudodem2d -x examples/superellipse_packing_2d.py [outdir] [eps] [steps] [poly]
+# eps = 1: ellipses of aspect 1.5; eps = 0.5: rounded rectangles; eps = 1.5: pointed shapes;
+# "poly" as the fourth argument: poly-superellipses NewPolySuperellipse(eps, [0.75, 0.45, 0.5, 0.35])
+# (asymmetric half-axes: egg- or kite-like grains whose mass centre is off the frame's origin).
 # Writes <outdir>/summary.json (packing fraction of the lower part of the bed, contacts, mean
-# coordination), <outdir>/particles.txt (rx ry eps x y angle per body) and <outdir>/packing.png
-# (the shapes as polygons; needs matplotlib).
+# coordination), <outdir>/particles.txt (rx+ rx- ry+ ry- eps x y angle per body) and <outdir>/packing.png
+# (the shapes as polygons; needs matplotlib), <outdir>/snapshot.png (sudodem.dim2.snapshot with the
+# force chains) and the VTK files <outdir>/vtk/packing{particles,contacts,boundaries}.*.
 import json, math, os, random, sys
 from sudodem import _superellipse_utils as se
 
 out = sys.argv[1] if len(sys.argv) > 1 else os.path.join("out", "superellipse_packing_2d")
 eps = float(sys.argv[2]) if len(sys.argv) > 2 else 1.0
 n_steps = int(sys.argv[3]) if len(sys.argv) > 3 else 12000
+poly = len(sys.argv) > 4 and sys.argv[4] == "poly"
 os.makedirs(out, exist_ok=True)
 se.setSeed(11)
 rng = random.Random(11)
@@ -24,7 +28,10 @@ O.bodies.append([utils.wall(0, axis=1, sense=1, material=mat),
 grains = []
 for layer in range(16):
     for i in range(12):
-        b = se.NewSuperellipse(0.75, 0.5, eps, mat, rotate=True)
+        if poly:
+            b = se.NewPolySuperellipse(eps, [0.75, 0.45, 0.5, 0.35], mat, rotate=True)
+        else:
+            b = se.NewSuperellipse(0.75, 0.5, eps, mat, rotate=True)
         b.state.pos = (0.85 + 1.6 * i + rng.uniform(-0.05, 0.05), 1.0 + 1.6 * layer)
         grains.append(O.bodies.append(b))
 
@@ -79,16 +86,18 @@ solid = sum(clipped_area(p, lo, hi) for p in polys)
 phi = solid / (W * (hi - lo))
 contacts = O.interactions.countReal()
 gg = sum(1 for i in O.interactions if i.isReal and i.id1 >= 3 and i.id2 >= 3)
-summary = dict(eps=eps, n=len(bodies), steps=O.iter, time=O.time, dt=O.dt, kinetic_energy=utils.kineticEnergy(),
+summary = dict(eps=eps, poly=poly, n=len(bodies), steps=O.iter, time=O.time, dt=O.dt, kinetic_energy=utils.kineticEnergy(),
                bed_top_90pct=top, packing_fraction_band=phi, band=[lo, hi], contacts=contacts,
                mean_coordination=2.0 * gg / len(bodies))
 with open(os.path.join(out, "summary.json"), "w") as f:
     json.dump(summary, f, indent=1)
 with open(os.path.join(out, "particles.txt"), "w") as f:
-    f.write("# rx ry eps x y angle\n")
+    f.write("# rx+ rx- ry+ ry- eps x y angle\n")
     for b in bodies:
-        f.write("%g %g %g %.9g %.9g %.9g\n" % (b.shape.rx, b.shape.ry, b.shape.eps, b.state.pos[0], b.state.pos[1], b.state.ori))
+        f.write("%g %g %g %g %g %.9g %.9g %.9g\n" % (*b.shape.rxy, b.shape.eps, b.state.pos[0], b.state.pos[1], b.state.ori))
 print(json.dumps(summary))
+print("wrote", vtk.export(os.path.join(out, "vtk", "packing"), resolution=12))
+print("wrote", snapshot(os.path.join(out, "snapshot.png"), forceChains=True))
 try:
     import matplotlib
     matplotlib.use("Agg")

@@ -158,7 +158,7 @@ pub struct Contact<D: Space> {
 }
 
 /// A pair of bodies whose enlarged boxes overlap; real when it holds a contact. Kept small
-/// (16 bytes) because the narrow phase sweeps every potential pair at every step.
+/// (24 bytes) because the narrow phase sweeps every potential pair at every step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Interaction<D: Space> {
@@ -166,6 +166,9 @@ pub struct Interaction<D: Space> {
     pub id1: u32,
     /// Second body.
     pub id2: u32,
+    /// `cellDist`: in a periodic scene, body 2 is seen through its image at x₂ + H·s
+    /// ([`crate::cell::Cell::shift_vector`]); zero otherwise.
+    pub cell_dist: crate::cell::CellShift,
     /// The contact, while touching.
     pub contact: Option<Box<Contact<D>>>,
 }
@@ -183,7 +186,7 @@ impl<D: Space> Contact<D> {
 impl<D: Space> Interaction<D> {
     /// A potential interaction.
     pub fn new(id1: u32, id2: u32) -> Self {
-        Interaction { id1, id2, contact: None }
+        Interaction { id1, id2, cell_dist: [0; 3], contact: None }
     }
     /// Touching?
     #[inline]
@@ -266,6 +269,23 @@ impl<D: Space> Interactions<D> {
         self.index.insert(k, self.list.len() as u32);
         self.list.push(Interaction::new(id1, id2));
         self.changes += 1;
+        true
+    }
+    /// Add a potential interaction seeing body `id2` through the periodic image shift `s`; an
+    /// existing interaction of the pair with another shift is replaced (its contact dropped).
+    /// Returns whether the list changed.
+    pub fn insert_shifted(&mut self, id1: u32, id2: u32, s: crate::cell::CellShift) -> bool {
+        if let Some(i) = self.find(id1, id2) {
+            let it = &self.list[i];
+            let same = if it.id1 == id1 { it.cell_dist == s } else { it.cell_dist == s.map(|x| -x) };
+            if same {
+                return false;
+            }
+            self.erase(id1, id2);
+        }
+        self.insert(id1, id2);
+        let k = self.list.len() - 1;
+        self.list[k].cell_dist = s;
         true
     }
     /// Remove the interaction of a pair (if any).

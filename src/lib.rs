@@ -53,6 +53,7 @@
 pub mod body;
 pub mod bounding_volume;
 pub mod build;
+pub mod cell;
 pub mod checkpoint;
 pub mod collider;
 pub mod contact;

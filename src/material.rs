@@ -106,6 +106,9 @@ pub enum Material {
     /// `young` and `poisson` are the elastic constants of the Hertz–Mindlin law (`G`, `nu` in
     /// Python: `young = 2 G (1 + nu)`); the kind says which class.
     Elastic(MaterialKind, KnKsMat),
+    /// `FrictMat` given explicit stiffnesses `Kn`, `Ks` (SudoDEM2D's `FrictMat`, an `ElastMat`
+    /// with `Kn = 1e5`, `Ks = 0.7e5` by default); kind [`MaterialKind::Frict`].
+    FrictKnKs(KnKsMat),
 }
 
 /// Material kind tag used by the physics dispatch.
@@ -165,7 +168,7 @@ impl Material {
     /// The kind tag.
     pub fn kind(&self) -> MaterialKind {
         match self {
-            Material::Frict(_) => MaterialKind::Frict,
+            Material::Frict(_) | Material::FrictKnKs(_) => MaterialKind::Frict,
             Material::RolFrict(_) => MaterialKind::RolFrict,
             Material::Superquadrics(_) => MaterialKind::Superquadrics,
             Material::PolySuperellipsoid(_) => MaterialKind::PolySuperellipsoid,
@@ -183,6 +186,7 @@ impl Material {
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
             | Material::Superellipse(k)
+            | Material::FrictKnKs(k)
             | Material::Elastic(_, k) => &k.frict,
         }
     }
@@ -195,6 +199,7 @@ impl Material {
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
             | Material::Superellipse(k)
+            | Material::FrictKnKs(k)
             | Material::Elastic(_, k) => &mut k.frict,
         }
     }
@@ -207,6 +212,7 @@ impl Material {
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
             | Material::Superellipse(k)
+            | Material::FrictKnKs(k)
             | Material::Elastic(_, k) => Some((k.kn, k.ks)),
         }
     }

@@ -59,6 +59,10 @@ pub struct Scene<D: Space> {
     /// Dissipated energies (`O.trackEnergy`).
     #[serde(default)]
     pub energy: EnergyTracker,
+    /// `O.periodic`: the scene is periodic in [`Scene::cell`].
+    pub periodic: bool,
+    /// `O.cell`: the periodic cell (used when [`Scene::periodic`]).
+    pub cell: crate::cell::Cell,
     /// What engines asked for at the end of the step (stop, checkpoint).
     #[serde(skip)]
     pub(crate) requests: crate::engine::StepRequests,
@@ -83,6 +87,8 @@ impl<D: Space> Default for Scene<D> {
             bodies_version: 0,
             engine_cursor: 0,
             energy: EnergyTracker::default(),
+            periodic: false,
+            cell: crate::cell::Cell::new(D::N),
             requests: Default::default(),
             clock: Instant::now(),
         }
@@ -197,6 +203,16 @@ impl<D: Space> Scene<D> {
         Ok(())
     }
 
+    /// The world translation of body 2's image seen by interaction `i` (`H·cellDist` in a
+    /// periodic scene, zero otherwise): body 2 is at `pos₂ + image_shift(i)` for the contact.
+    pub fn image_shift(&self, i: &crate::interaction::Interaction<D>) -> D::V {
+        if self.periodic && i.cell_dist != [0; 3] {
+            crate::cell::from3(&self.cell.shift_vector(&i.cell_dist))
+        } else {
+            D::V::zero()
+        }
+    }
+
     /// Tell the engines that bodies changed in a way they must notice (shape, mask, bounded).
     pub fn bodies_changed(&mut self) {
         self.bodies_version += 1;
@@ -218,6 +234,7 @@ impl<D: Space> Scene<D> {
             materials: &self.materials,
             forces: &mut self.forces,
             energy: &mut self.energy,
+            cell: if self.periodic { Some(&mut self.cell) } else { None },
             dt: self.dt,
             iter: self.iter,
             time: self.time,
@@ -340,11 +357,18 @@ impl<D: Space> Scene<D> {
                         self.forces.reset();
                         Ok(())
                     }
-                    Engine::Collider(c) => c.run(&self.bodies, &mut self.interactions, self.bodies_version, self.dt),
+                    Engine::Collider(c) => c.run(
+                        &self.bodies,
+                        &mut self.interactions,
+                        self.bodies_version,
+                        self.dt,
+                        self.periodic.then_some(&self.cell),
+                    ),
                     Engine::InteractionLoop(l) => l.run(&mut self.step_context(gravity)),
                     Engine::Newton(n) => n.run(&mut self.step_context(gravity)),
                     Engine::Kinematic(k) => k.run(&mut self.step_context(gravity)),
                     Engine::Compression(c) => c.run(&mut self.step_context(gravity)),
+                    Engine::PeriTriax(c) => c.run(&mut self.step_context(gravity)),
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {
@@ -369,6 +393,10 @@ impl<D: Space> Scene<D> {
                 }
                 slot.exec_time += te.elapsed().as_nanos() as u64;
                 slot.exec_count += 1;
+                if std::mem::take(&mut self.requests.hook) {
+                    // The engine asked for its hook (it has run: the step resumes after it).
+                    return Ok(Yield::External(k));
+                }
             }
             self.engine_cursor = 0;
             self.iter += 1;

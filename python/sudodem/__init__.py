@@ -82,6 +82,7 @@ from ._missing import NotYetAvailableError, placeholders as _placeholders  # noq
 #: SudoDEM names of features still to come: each raises NotYetAvailableError naming itself.
 _MISSING = _placeholders(3)
 globals().update(_MISSING)
+from ._cell import Cell  # noqa: E402
 from . import _vtk as vtk  # noqa: E402
 from ._vtk import VTKRecorder  # noqa: E402
 import sys as _sys  # noqa: E402
@@ -160,5 +161,5 @@ __all__ = [
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
     "TorqueEngine", "GravityEngine", "CentralGravityEngine", "AxialGravityEngine",
     "setNumThreads", "numThreads",
-    "vtk", "VTKRecorder", "qt", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "NotYetAvailableError", "setContactFriction", "calm",
+    "vtk", "VTKRecorder", "Cell", "qt", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "NotYetAvailableError", "setContactFriction", "calm",
 ] + sorted(_MISSING)

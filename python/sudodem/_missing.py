@@ -17,7 +17,6 @@ FEATURES = {
     "PeriTriaxController": "periodic cells",
     "PeriIsoCompressor": "periodic cells",
     "Peri3dController": "periodic cells",
-    "Cell": "periodic cells",
     # contact laws
     # membranes
     "FEMdriver": "flexible FE membranes",

@@ -21,7 +21,10 @@ Each recorder writes ``<fileName><stem>.<iteration>.<ext>`` and rewrites the col
   other bodies' box enlarged by 20 %. Cell data: ``id``, ``shapeKind``, ``color``.
 
 ``fileName`` is a path prefix: ``'out/vtk/run'`` writes ``out/vtk/runparticles.1000.vtu``
-(folders are created). Only the 3D scene is written.
+(folders are created). This module writes the 3D scene; ``sudodem.dim2.vtk`` has the same two
+functions for the 2D scene, which is written in the plane z = 0: particles as polygons of
+``4·resolution`` vertices (their outline from the support map), contacts as lines, walls and
+finite walls (``fwall``) as line cells; ``angVel`` is a scalar there.
 """
 from . import _core
 
@@ -62,24 +65,25 @@ def _resolution(resolution):
     return resolution
 
 
-def export(fileName="out/vtk/run", recorders=("particles", "contacts", "boundaries"), resolution=8):
+def export(fileName="out/vtk/run", recorders=("particles", "contacts", "boundaries"), resolution=8, _dim=3):
     """Write the current state of the 3D scene once (see the module's docstring for the files
     and their data). Returns the list of files written."""
-    return _core._vtk_write(_file_name(fileName), _recorders(recorders), _resolution(resolution))
+    return _core._vtk_write(_file_name(fileName), _recorders(recorders), _resolution(resolution), dim=_dim)
 
 
-def _record(fileName, recorders, resolution):
+def _record(fileName, recorders, resolution, dim=3):
     """What a :func:`VTKRecorder`'s command calls."""
-    _core._vtk_write(fileName, recorders, resolution)
+    _core._vtk_write(fileName, recorders, resolution, dim=dim)
 
 
 def VTKRecorder(fileName="out/vtk/run", iterPeriod=1000, recorders=("particles", "contacts", "boundaries"),
-                resolution=8, **kw):
+                resolution=8, _dim=3, **kw):
     """SudoDEM's ``VTKRecorder``: a :class:`PyRunner` writing the VTK files every ``iterPeriod``
     steps (``virtPeriod``, ``realPeriod``, ``nDo``, ``initRun``, ``label`` are passed on).
     Its command is a string naming the parameters, so it survives ``O.save``/``O.load``."""
     recs = _recorders(recorders)
     resolution = _resolution(resolution)
     fileName = _file_name(fileName)
-    cmd = f"__import__('sudodem._vtk', fromlist=['_record'])._record({fileName!r}, {recs!r}, {resolution!r})"
+    cmd = (f"__import__('sudodem._vtk', fromlist=['_record'])._record({fileName!r}, {recs!r}, {resolution!r}, "
+           f"dim={int(_dim)})")
     return _core.PyRunner(command=cmd, iterPeriod=iterPeriod, **kw)

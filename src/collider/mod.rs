@@ -1,5 +1,6 @@
 //! Broad phase: axis-aligned boxes and the sweep-and-prune [`InsertionSortCollider`].
 
+mod periodic;
 mod sap;
 
 pub use sap::InsertionSortCollider;

@@ -6,9 +6,17 @@
 //! (if the boxes now overlap on every axis) or removes (if they stopped overlapping) the
 //! potential interaction. Unbounded bodies (infinite walls) stay out of the sorted lists and are
 //! tested against every finite box at each refresh, so they never break the sort.
+//!
+//! In a periodic scene ([`crate::cell::Cell`]) a refresh instead finds every pair with the image
+//! shift it overlaps through ([`super::periodic::image_pairs`]: one sort-and-sweep over the boxes
+//! wrapped into the cell and their ghost images), and a body counts as having left its box when
+//! its motion relative to the images, `|Δx − ΔH w| + ½ Σₖ |Δhₖ|` (w its wrap counts, ΔH the change of
+//! the cell since the refresh), exceeds its sweep. Walls interact with the bodies as they are
+//! (no images).
 
-use super::{overlap, BoundFunctor};
+use super::{overlap, periodic, BoundFunctor};
 use crate::body::Body;
+use crate::cell::{Cell, CellShift, Mat3};
 use crate::error::SimError;
 use crate::interaction::Interactions;
 use crate::math::{Linear, Real};
@@ -64,6 +72,14 @@ struct SapState {
     /// added to its tight box and the radius about its position over which rotation moves it
     /// (0 for balls): while `|Δpos| + radius · chord(Δori) < sweep` the body is inside its box.
     refs: Vec<BoxRef>,
+    /// Periodic scenes: whether the state was built for one, each body's wrap counts and the
+    /// cell's `hSize` at the last refresh.
+    #[serde(default)]
+    periodic: bool,
+    #[serde(default)]
+    wraps: Vec<[i32; 3]>,
+    #[serde(default)]
+    h_ref: Option<Mat3>,
 }
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -110,17 +126,34 @@ impl InsertionSortCollider {
         self.st.verlet
     }
 
-    /// Run the broad phase: refresh boxes if needed and update the potential interactions.
+    /// Run the broad phase: refresh boxes if needed and update the potential interactions
+    /// (`cell`: the periodic cell of a periodic scene).
     pub fn run<D: Space>(
         &mut self,
         bodies: &[Body<D>],
         inter: &mut Interactions<D>,
         bodies_version: u64,
         dt: Real,
+        cell: Option<&Cell>,
     ) -> Result<(), SimError> {
         let n = D::N;
-        if !self.st.ready || self.st.bodies_version != bodies_version || self.st.nbodies != bodies.len() {
-            return self.reinit(bodies, inter, bodies_version, dt);
+        if !self.st.ready
+            || self.st.bodies_version != bodies_version
+            || self.st.nbodies != bodies.len()
+            || self.st.periodic != cell.is_some()
+        {
+            return self.reinit(bodies, inter, bodies_version, dt, cell);
+        }
+        if let Some(c) = cell {
+            if !self.left_periodic(bodies, c) {
+                return Ok(());
+            }
+            self.num_updates += 1;
+            self.update_boxes(bodies, dt);
+            self.sync_periodic(bodies, inter, c)?;
+            self.update_infinite(bodies, inter);
+            inter.maybe_sort();
+            return Ok(());
         }
         // Has any finite body left its enlarged box?
         let st = &self.st;
@@ -186,6 +219,75 @@ impl InsertionSortCollider {
         Ok(())
     }
 
+    /// Periodic scenes: has any body moved, relative to the images it was paired through, by
+    /// more than its sweep since the last refresh (module docs)?
+    fn left_periodic<D: Space>(&self, bodies: &[Body<D>], cell: &Cell) -> bool {
+        let st = &self.st;
+        let Some(h_ref) = st.h_ref else { return true };
+        let dh = cell.h - h_ref;
+        let cell_move = 0.5 * (0..cell.dim).map(|k| dh.column(k).norm()).sum::<Real>();
+        let n = D::N;
+        parallel::any(bodies.len(), 1024, |b| {
+            if !st.in_sap[b] {
+                return false;
+            }
+            let Some(r) = st.refs.get(b) else { return true };
+            let body = &bodies[b];
+            let w = st.wraps.get(b).copied().unwrap_or([0; 3]);
+            let corr = dh * crate::math::Vec3::new(w[0] as Real, w[1] as Real, w[2] as Real);
+            let dp = (0..n).map(|k| (body.state.pos.get(k) - r.pos[k] - corr[k]).powi(2)).sum::<Real>().sqrt();
+            let rot = if r.radius > 0.0 { r.radius * D::rot_chord(&body.state.ori, &r.ori) } else { 0.0 };
+            dp + rot + cell_move >= r.sweep
+        }) || st.infinite.iter().any(|&w| {
+            let body = &bodies[w as usize];
+            let bb = body.shape.aabb(&body.state.pos, &body.state.ori);
+            (0..n).any(|k| bb.min.get(k) < st.lo[w as usize * n + k] || bb.max.get(k) > st.hi[w as usize * n + k])
+        })
+    }
+
+    /// Periodic scenes: find the overlapping pairs with their image shifts and make the
+    /// interactions between finite bodies exactly those (walls are left to `update_infinite`).
+    fn sync_periodic<D: Space>(
+        &mut self,
+        bodies: &[Body<D>],
+        inter: &mut Interactions<D>,
+        cell: &Cell,
+    ) -> Result<(), SimError> {
+        let st = &mut self.st;
+        let nb = bodies.len();
+        let (wraps, pairs) = periodic::image_pairs(&st.finite, &st.lo, &st.hi, cell, |a, b| {
+            may_collide(&bodies[a as usize], &bodies[b as usize])
+        })?;
+        st.wraps = vec![[0; 3]; nb];
+        for (slot, &b) in st.finite.iter().enumerate() {
+            st.wraps[b as usize] = wraps[slot];
+        }
+        st.h_ref = Some(cell.h);
+        let want: rustc_hash::FxHashSet<(u32, u32)> = pairs.iter().map(|p| (p.0, p.1)).collect();
+        let stale: Vec<(u32, u32)> = inter
+            .list
+            .iter()
+            .filter(|i| {
+                let (a, b) = (i.id1 as usize, i.id2 as usize);
+                if a >= nb || b >= nb || !bodies[a].bounded || !bodies[b].bounded {
+                    return true;
+                }
+                if st.is_inf[a] || st.is_inf[b] {
+                    return i.cell_dist != [0; 3];
+                }
+                !want.contains(&crate::interaction::pair_key(i.id1, i.id2))
+            })
+            .map(|i| (i.id1, i.id2))
+            .collect();
+        for (a, b) in stale {
+            inter.erase(a, b);
+        }
+        for (a, b, s) in pairs {
+            insert_ordered_shifted(inter, bodies, a, b, s);
+        }
+        Ok(())
+    }
+
     fn update_boxes<D: Space>(&mut self, bodies: &[Body<D>], dt: Real) {
         let n = D::N;
         let v = self.st.verlet;
@@ -244,12 +346,14 @@ impl InsertionSortCollider {
         inter: &mut Interactions<D>,
         version: u64,
         dt: Real,
+        cell: Option<&Cell>,
     ) -> Result<(), SimError> {
         let n = D::N;
         self.num_reinit += 1;
         self.num_updates += 1;
         let nb = bodies.len();
-        let mut st = SapState { bodies_version: version, nbodies: nb, ..Default::default() };
+        let mut st =
+            SapState { bodies_version: version, nbodies: nb, periodic: cell.is_some(), ..Default::default() };
         st.lo = vec![0.0; nb * n];
         st.hi = vec![0.0; nb * n];
         st.in_sap = vec![false; nb];
@@ -288,6 +392,13 @@ impl InsertionSortCollider {
         };
         self.st = st;
         self.update_boxes(bodies, dt);
+        if let Some(c) = cell {
+            self.sync_periodic(bodies, inter, c)?;
+            self.st.ready = true;
+            self.update_infinite(bodies, inter);
+            inter.sort_by_ids();
+            return Ok(());
+        }
         let st = &mut self.st;
         st.axes = (0..n)
             .map(|k| {
@@ -308,6 +419,7 @@ impl InsertionSortCollider {
                 let (a, b) = (i.id1 as usize, i.id2 as usize);
                 a >= nb
                     || b >= nb
+                    || i.cell_dist != [0; 3]
                     || !bodies[a].bounded
                     || !bodies[b].bounded
                     || !overlap(
@@ -355,6 +467,20 @@ impl InsertionSortCollider {
         self.update_infinite(bodies, inter);
         inter.sort_by_ids();
         Ok(())
+    }
+}
+
+/// [`insert_ordered`] for a pair overlapping through the image shift `s` of `b`.
+fn insert_ordered_shifted<D: Space>(inter: &mut Interactions<D>, bodies: &[Body<D>], a: u32, b: u32, s: CellShift) {
+    let (ka, kb) = (bodies[a as usize].shape.kind(), bodies[b as usize].shape.kind());
+    let a_first = match (ka.first_rank(), kb.first_rank()) {
+        (ra, rb) if ra != rb => ra < rb,
+        _ => a < b,
+    };
+    if a_first {
+        inter.insert_shifted(a, b, s);
+    } else {
+        inter.insert_shifted(b, a, s.map(|x| -x));
     }
 }
 

@@ -5,6 +5,7 @@ use super::StepContext;
 use crate::body::Body;
 use crate::contact::support::Pose;
 use crate::contact::{Algorithm, ContactStats, NarrowPhase, NarrowPhaseSettings, PairQuery, StatsSink};
+use crate::cell::from3;
 use crate::error::SimError;
 use crate::forces::ContactForce;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};
@@ -267,11 +268,16 @@ impl InteractionLoop {
         let this = &*self;
         let sph = &spheres;
         let pos_ref = &poses;
+        let cell = scene.cell.as_deref();
         let step = |i: &mut Interaction<D>| -> Option<ContactForce<D>> {
             let (a, b) = (&sph[i.id1 as usize], &sph[i.id2 as usize]);
             let rs = a[3] + b[3];
             if rs.is_finite() {
-                let d2 = (0..D::N).map(|d| (a[d] - b[d]) * (a[d] - b[d])).sum::<Real>();
+                let sh = match cell {
+                    Some(c) if i.cell_dist != [0; 3] => c.shift_vector(&i.cell_dist),
+                    _ => crate::math::Vec3::zeros(),
+                };
+                let d2 = (0..D::N).map(|d| (a[d] - b[d] - sh[d]) * (a[d] - b[d] - sh[d])).sum::<Real>();
                 if d2 >= rs * rs {
                     if i.contact.is_some() {
                         i.contact = None;
@@ -279,7 +285,7 @@ impl InteractionLoop {
                     return None;
                 }
             }
-            update_interaction(this, i, bodies, pos_ref, materials, dt, iter, rolling)
+            update_interaction(this, i, bodies, pos_ref, materials, dt, iter, rolling, cell)
         };
         // The forces of the real contacts, in interaction order (rayon's collect keeps it), then
         // the force assembly over them: every body receives its contributions in interaction
@@ -329,6 +335,7 @@ fn update_interaction<D: Space>(
     dt: Real,
     iter: i64,
     rolling: [bool; 2],
+    cell: Option<&crate::cell::Cell>,
 ) -> Option<ContactForce<D>> {
     let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
     let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
@@ -340,8 +347,28 @@ fn update_interaction<D: Space>(
     };
     let def = Pose::default();
     let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
+    // A pair across the periodic boundary sees body 2's image: shifted by H·s, moving with the
+    // cell (L·H·s added to its velocity).
+    let image = match cell {
+        Some(c) if i.cell_dist != [0; 3] => {
+            let mut s2 = b2.state.clone();
+            s2.pos += from3::<D::V>(&c.shift_vector(&i.cell_dist));
+            s2.vel += from3::<D::V>(&c.shift_velocity(&i.cell_dist));
+            let p2 = if <D::Shape as NarrowPhase<D>>::needs_pose(&b2.shape) {
+                <D::Shape as NarrowPhase<D>>::pose(&b2.shape, &s2)
+            } else {
+                Pose::default()
+            };
+            Some((s2, p2))
+        }
+        _ => None,
+    };
+    let (state2, pose2) = match &image {
+        Some((s2, p2)) => (s2, p2),
+        None => (&b2.state, pose(i.id2)),
+    };
     let (t, st) =
-        <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, pose(i.id1), &b2.shape, &b2.state, pose(i.id2), &q);
+        <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, pose(i.id1), &b2.shape, state2, pose2, &q);
     if let Some(st) = st {
         lp.stats.record(&st, t.is_some());
     }
@@ -349,7 +376,7 @@ fn update_interaction<D: Space>(
         i.contact = None;
         return None;
     };
-    let (s1, s2) = (&b1.state, &b2.state);
+    let (s1, s2) = (&b1.state, state2);
     let c = t.contact_point;
     let v1 = s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos));
     let v2 = s2.vel + D::ang_cross(&s2.ang_vel, &(c - s2.pos));
@@ -377,8 +404,8 @@ fn update_interaction<D: Space>(
             pose(i.id1),
             &t.point1,
             &b2.shape,
-            &b2.state,
-            pose(i.id2),
+            state2,
+            pose2,
             &t.point2,
             &t.normal,
         )

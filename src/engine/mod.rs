@@ -5,6 +5,7 @@ mod custom;
 mod interaction_loop;
 mod kinematic;
 mod newton;
+mod peri_triax;
 mod periodic;
 
 pub use crate::collider::InsertionSortCollider;
@@ -13,6 +14,7 @@ pub use custom::CustomEngine;
 pub use interaction_loop::InteractionLoop;
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
+pub use peri_triax::PeriTriaxController;
 pub use periodic::PeriodicSchedule;
 
 use crate::body::Body;
@@ -38,6 +40,8 @@ pub struct StepContext<'a, D: Space> {
     pub forces: &'a mut Forces<D>,
     /// Dissipated energies.
     pub energy: &'a mut EnergyTracker,
+    /// The periodic cell, in a periodic scene.
+    pub cell: Option<&'a mut crate::cell::Cell>,
     /// Time step.
     pub dt: Real,
     /// Step number.
@@ -57,6 +61,9 @@ pub struct StepRequests {
     pub stop: bool,
     /// Write a checkpoint of the scene to this file.
     pub checkpoint: Option<std::path::PathBuf>,
+    /// The engine that just ran asks its driver to run its hook (e.g. a controller's
+    /// `doneHook`): the scene yields [`crate::scene::Yield::External`] with its index.
+    pub hook: bool,
 }
 
 /// One engine of the scene's loop.
@@ -85,6 +92,8 @@ pub enum Engine {
     Kinematic(KinematicEngine),
     /// `CompressionEngine`: the servo-controlled box of six walls.
     Compression(Box<CompressionEngine>),
+    /// `PeriTriaxController`: stress/strain control of the periodic cell.
+    PeriTriax(Box<PeriTriaxController>),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -118,6 +127,7 @@ impl EngineSlot {
             Engine::Custom(_) => "CustomEngine",
             Engine::Kinematic(k) => k.class_name(),
             Engine::Compression(_) => "CompressionEngine",
+            Engine::PeriTriax(_) => "PeriTriaxController",
         }
     }
 }

@@ -1,6 +1,7 @@
 //! `NewtonIntegrator`: leapfrog integration of Eqs. (1a)–(1b) with the local damping of Eq. (2a).
 
 use super::StepContext;
+use crate::cell::{from3, to3, Mat3};
 use crate::error::SimError;
 use crate::math::{sign0, Linear, Real};
 use crate::parallel;
@@ -12,6 +13,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// each component damped as a ← a − α·a·sign(a·v) (Eq. 2a). Rotation of spherical bodies:
 /// ω += (T/I)·dt with the same damping on the torque; aspherical bodies: [`crate::kinematics::Kinematics::aspherical_rotation`].
 /// Blocked DOFs keep their velocity; non-dynamic bodies move with their prescribed velocity.
+///
+/// In a periodic scene the integrator also deforms the cell by its velocity gradient and, with
+/// `homoDeform` > 0, integrates the fluctuating velocities about the mean field (the scheme of
+/// [`crate::cell`]; the local damping acts on the fluctuation).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct NewtonIntegrator {
     /// Local damping coefficient α_d of Eq. (2a), in [0, 1).
@@ -58,6 +63,14 @@ impl NewtonIntegrator {
         } else {
             vec![]
         };
+        // Periodic cell: (E = exp(L dt), L, the L the stored velocities include), when the
+        // bodies follow the cell.
+        let homo = scene.cell.as_deref_mut().and_then(|c| {
+            c.take_next_vel_grad();
+            (c.homo_deform > 0).then(|| (c.step_map(dt), c.vel_grad, c.prev_vel_grad))
+        });
+        let homo = homo.as_ref();
+        let mean = |x: &D::V, l: &Mat3| -> D::V { from3(&(l * to3(x))) };
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
@@ -70,6 +83,9 @@ impl NewtonIntegrator {
                     bad.fetch_min(b, Ordering::Relaxed);
                 }
                 return 0.0;
+            }
+            if let Some((_, _, lprev)) = homo {
+                st.vel -= mean(&st.pos, lprev);
             }
             if quiet {
                 st.vel = D::V::zero();
@@ -87,7 +103,13 @@ impl NewtonIntegrator {
                 }
                 st.vel.set(k, st.vel.get(k) + a * dt);
             }
-            st.pos += st.vel * dt;
+            match homo {
+                Some((e, l, _)) => {
+                    st.pos = from3::<D::V>(&(e * to3(&st.pos))) + st.vel * dt;
+                    st.vel += mean(&st.pos, l);
+                }
+                None => st.pos += st.vel * dt,
+            }
             let nrot = <D::A as Linear>::LEN;
             if damp {
                 for k in 0..nrot {
@@ -122,6 +144,12 @@ impl NewtonIntegrator {
             )));
         }
         self.max_velocity_sq = vmax2;
+        if let (Some(c), Some((e, _, _))) = (scene.cell.as_deref_mut(), homo) {
+            c.integrate(e);
+        } else if let Some(c) = scene.cell.as_deref_mut() {
+            let e = c.step_map(dt);
+            c.integrate(&e);
+        }
         if !before.is_empty() {
             let mut e = 0.0;
             for (body, (v0, w0)) in scene.bodies.iter().zip(&before) {
@@ -161,8 +189,17 @@ impl NewtonIntegrator {
                 let c = gm.contact_point;
                 let sa = &scene.bodies[a].state;
                 let sb = &scene.bodies[b].state;
+                // Body 2 through its periodic image: displaced by H·s, moving with the cell.
+                let (cb, vimg) = match scene.cell.as_deref() {
+                    Some(cl) if i.cell_dist != [0; 3] => (
+                        c - from3::<D::V>(&cl.shift_vector(&i.cell_dist)),
+                        from3::<D::V>(&cl.shift_velocity(&i.cell_dist)),
+                    ),
+                    _ => (c, D::V::zero()),
+                };
                 let va = (vel_at(a, &c, &before[a].0, &before[a].1) + vel_at(a, &c, &sa.vel, &sa.ang_vel)) * 0.5;
-                let vb = (vel_at(b, &c, &before[b].0, &before[b].1) + vel_at(b, &c, &sb.vel, &sb.ang_vel)) * 0.5;
+                let vb = (vel_at(b, &cb, &before[b].0, &before[b].1) + vel_at(b, &cb, &sb.vel, &sb.ang_vel)) * 0.5
+                    + vimg;
                 ev -= f.dot(&(vb - va)) * dt;
             }
             scene.energy.viscous += ev;

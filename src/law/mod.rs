@@ -176,7 +176,9 @@ pub enum HertzFamily {
 /// Physics functors: contact parameters from the two materials.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum PhysFunctor {
-    /// `Ip2_FrictMat_FrictMat_FrictPhys`: kn = 2 E1R1 E2R2/(E1R1 + E2R2), ks likewise with E·ν.
+    /// `Ip2_FrictMat_FrictMat_FrictPhys`: kn = 2 k1 k2/(k1 + k2) with k = E·R of each side (YADE),
+    /// or its `Kn` when the material was given one (SudoDEM2D's `FrictMat(Kn, Ks)`); ks likewise
+    /// with E·R·ν or `Ks`.
     Frict,
     /// `Ip2_RolFrictMat_RolFrictMat_RolFrictPhys`: kn, ks harmonic means of Kn, Ks; Eq. (5) parameters.
     RolFrict,
@@ -341,10 +343,13 @@ impl PhysFunctor {
                 ContactPhys::new(kn, ks, tan_phi, betan, betas, Some(rolling), radii)
             }
             _ => {
-                let (e1r1, e2r2) = (f1.young * radii[0], f2.young * radii[1]);
-                let kn = harmonic(e1r1, e2r2);
-                let ks = harmonic(e1r1 * f1.poisson, e2r2 * f2.poisson);
-                ContactPhys::new(kn, ks, tan_phi, betan, betas, None, radii)
+                // Each side's spring: its explicit Kn, Ks (a FrictMat given them) or E·R, E·R·ν.
+                let side = |m: &Material, f: &crate::material::FrictMat, r: Real| match m {
+                    Material::FrictKnKs(k) => (k.kn, k.ks),
+                    _ => (f.young * r, f.young * r * f.poisson),
+                };
+                let ((kn1, ks1), (kn2, ks2)) = (side(m1, f1, radii[0]), side(m2, f2, radii[1]));
+                ContactPhys::new(harmonic(kn1, kn2), harmonic(ks1, ks2), tan_phi, betan, betas, None, radii)
             }
         }
     }

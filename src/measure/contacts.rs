@@ -47,7 +47,8 @@ pub fn contact_rows<D: Space>(scene: &Scene<D>) -> Vec<ContactRow<D>> {
                 normal_force: g.normal * (p.kn * g.depth),
                 shear_force: p.shear_force,
                 force: c.force_on_2(),
-                branch: scene.bodies[i.id2 as usize].state.pos - scene.bodies[i.id1 as usize].state.pos,
+                branch: scene.bodies[i.id2 as usize].state.pos + scene.image_shift(i)
+                    - scene.bodies[i.id1 as usize].state.pos,
             })
         })
         .collect()

@@ -70,10 +70,20 @@ impl Growable<D2> for Shape2 {
         self.scaled(k)
     }
     fn regrow_state(&self, grown: &Self, _k: Real, st: &mut State<D2>, update_mass: bool) {
-        if let (true, Shape2::Disk(s)) = (update_mass, grown) {
-            let rho = st.mass / self.particle_volume();
-            st.mass = rho * s.area();
-            st.inertia = s.disk_inertia(st.mass);
+        match (self, grown) {
+            // The body frame is the shape frame placed at the mass centre: the mass centre stays
+            // and the frame's origin follows (`pos − R c`).
+            (Shape2::Superellipse(a), Shape2::Superellipse(b)) if update_mass => {
+                let rho = st.mass / a.area();
+                st.mass = rho * b.area();
+                st.inertia = rho * b.polar_moment();
+            }
+            (_, Shape2::Disk(s)) if update_mass => {
+                let rho = st.mass / self.particle_volume();
+                st.mass = rho * s.area();
+                st.inertia = s.disk_inertia(st.mass);
+            }
+            _ => {}
         }
     }
 }

@@ -87,7 +87,7 @@ pub fn forces_on_plane<D: Space>(scene: &Scene<D>, point: &D::V, normal: &D::V) 
     }
     let mut sum = D::V::zero();
     for (i, c, l) in contacts_with_branch(scene) {
-        let x2 = scene.bodies[i.id2 as usize].state.pos;
+        let x2 = scene.bodies[i.id2 as usize].state.pos + scene.image_shift(i);
         let x1 = x2 - l;
         let (s1, s2) = ((x1 - *point).dot(&n) > 0.0, (x2 - *point).dot(&n) > 0.0);
         if s1 != s2 {

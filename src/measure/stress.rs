@@ -11,7 +11,8 @@ use crate::shape::ShapeGeometry;
 use crate::space::Space;
 
 /// The real contacts with their force on body 2 and branch vector `l` (body 1's mass centre, or
-/// the contact point when body 1 is a boundary, to body 2's mass centre).
+/// the contact point when body 1 is a boundary, to body 2's mass centre — its periodic image's in
+/// a periodic scene).
 pub(crate) fn contacts_with_branch<'a, D: Space>(
     scene: &'a Scene<D>,
 ) -> impl Iterator<Item = (&'a Interaction<D>, &'a Contact<D>, D::V)> + 'a {
@@ -19,7 +20,7 @@ pub(crate) fn contacts_with_branch<'a, D: Space>(
         let c = i.contact.as_deref()?;
         let (b1, b2) = (&scene.bodies[i.id1 as usize], &scene.bodies[i.id2 as usize]);
         let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
-        Some((i, c, b2.state.pos - from))
+        Some((i, c, b2.state.pos + scene.image_shift(i) - from))
     })
 }
 

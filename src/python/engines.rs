@@ -788,7 +788,7 @@ impl PyEngine {
     }
 }
 
-pub(super) fn vec_to_py(py: Python<'_>, v: &[f64; 3], dim: usize) -> PyResult<Py<PyAny>> {
+pub(crate) fn vec_to_py(py: Python<'_>, v: &[f64; 3], dim: usize) -> PyResult<Py<PyAny>> {
     Ok(if dim == 2 {
         Py::new(py, Vector2::from_arr([v[0], v[1]]))?.into_any()
     } else {
@@ -814,6 +814,7 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
         ("isSuperquadrics", Engine::Newton(n)) => o(n.is_superquadrics.into_pyobject(py)?.into_any()),
         ("exactAsphericalRot", Engine::Newton(_)) => o(true.into_pyobject(py)?.to_owned().into_any()),
         (_, Engine::Compression(c)) => super::compression::get_attr(py, c, name)?,
+        (_, Engine::PeriTriax(c)) => super::peri_triax::get_attr(py, c, dim, name)?,
         (_, Engine::Kinematic(k)) => return super::kinematic::get_attr(py, k, dim, name),
         ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
         (_, Engine::External { schedule: s, .. }) => match name {
@@ -874,6 +875,7 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
         }
         ("exactAsphericalRot" | "kinSplit" | "warnNoForceReset", Engine::Newton(_)) => {}
         (_, Engine::Compression(c)) => return super::compression::set_attr(c, name, v),
+        (_, Engine::PeriTriax(c)) => return super::peri_triax::set_attr(c, name, v),
         (_, Engine::Kinematic(k)) => return super::kinematic::set_attr(k, name, v),
         ("command", Engine::External { command, .. }) => *command = v.extract()?,
         (_, Engine::External { schedule: s, .. }) => match name {
@@ -920,7 +922,7 @@ pub(super) fn gravity_from(v: &Bound<'_, PyAny>) -> PyResult<([f64; 3], usize)> 
 }
 
 /// A vector argument of 3 components (3D) or 2 (2D, z = 0), finite.
-pub(super) fn vec_arg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 3]> {
+pub(crate) fn vec_arg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 3]> {
     let a = match extract_arr::<3>(v, what) {
         Ok(a) => a,
         Err(e3) => {

@@ -25,7 +25,10 @@ pub struct PyMaterial {
     pub inner: Mutex<MatInner>,
 }
 
-/// `FrictMat(young=1e9, poisson=0.25, frictionAngle=0.5, density=1000, betan=0, betas=0, label='')`.
+/// `FrictMat(young=1e9, poisson=0.25, frictionAngle=0.5, density=1000, betan=0, betas=0, label='')`;
+/// or, given `Kn` and/or `Ks` (SudoDEM2D's `FrictMat`, an `ElastMat`: `Kn=1e5`, `Ks=0.7e5`), a
+/// material of explicit stiffnesses used by `Ip2_FrictMat_FrictMat_FrictPhys` as they are
+/// (`young`, `poisson` are then not attributes).
 #[pyclass(name = "FrictMat", module = "sudodem._core", extends = PyMaterial, subclass)]
 pub struct PyFrictMat;
 
@@ -98,6 +101,7 @@ fn elastic_default(kind: MaterialKind) -> Material {
 }
 
 const FRICT_ATTRS: &[&str] = &["young", "poisson", "frictionAngle", "density", "betan", "betas"];
+const FRICT_KNKS_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "betas"];
 const ROL_ATTRS: &[&str] = &["Kn", "Ks", "alphaKr", "alphaKtw", "etaRoll", "etaTwist"];
 const KNKS_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "betas"];
 
@@ -105,6 +109,7 @@ const KNKS_ATTRS: &[&str] = &["Kn", "Ks", "frictionAngle", "density", "betan", "
 fn attrs_of(m: &Material) -> Vec<&'static str> {
     match m {
         Material::Frict(_) => FRICT_ATTRS.to_vec(),
+        Material::FrictKnKs(_) => FRICT_KNKS_ATTRS.to_vec(),
         Material::RolFrict(_) => FRICT_ATTRS.iter().chain(ROL_ATTRS).copied().collect(),
         Material::Superquadrics(_)
         | Material::PolySuperellipsoid(_)
@@ -146,7 +151,8 @@ fn get_f(m: &Material, name: &str) -> Option<f64> {
             Material::Superquadrics(k)
             | Material::PolySuperellipsoid(k)
             | Material::GjkParticle(k)
-            | Material::Superellipse(k) => match name {
+            | Material::Superellipse(k)
+            | Material::FrictKnKs(k) => match name {
                 "Kn" => k.kn,
                 "Ks" => k.ks,
                 _ => return None,
@@ -194,10 +200,15 @@ fn set_f(m: &mut Material, name: &str, v: f64) -> bool {
         }
         return true;
     }
+    if let (Material::Frict(f), "Kn" | "Ks") = (&*m, name) {
+        // A FrictMat given a stiffness becomes SudoDEM2D's FrictMat (ElastMat defaults for the other).
+        *m = Material::FrictKnKs(KnKsMat { frict: f.clone(), kn: 1e5, ks: 0.7e5 });
+    }
     if let Material::Superquadrics(k)
     | Material::PolySuperellipsoid(k)
     | Material::GjkParticle(k)
-    | Material::Superellipse(k) = m
+    | Material::Superellipse(k)
+    | Material::FrictKnKs(k) = m
     {
         match name {
             "Kn" => k.kn = v,
@@ -383,7 +394,9 @@ impl PyMaterial {
     pub fn wrap(py: Python<'_>, m: &Material, inner: MatInner) -> PyResult<Py<PyAny>> {
         let base = PyMaterial { inner: Mutex::new(inner) };
         Ok(match m {
-            Material::Frict(_) => Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat))?.into_any(),
+            Material::Frict(_) | Material::FrictKnKs(_) => {
+                Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat))?.into_any()
+            }
             Material::RolFrict(_) => {
                 Py::new(py, PyClassInitializer::from(base).add_subclass(PyFrictMat).add_subclass(PyRolFrictMat))?
                     .into_any()

@@ -1,7 +1,8 @@
 //! PyO3 bindings (cargo feature `python`): the extension module `sudodem._core`.
 
 pub mod body;
-pub mod capsule;
+pub mod cell;
+mod capsule;
 pub mod compression;
 pub mod constructors;
 pub mod containers;
@@ -15,6 +16,7 @@ pub mod material;
 pub mod measure;
 pub mod omega;
 pub mod omega_compat;
+pub mod peri_triax;
 pub mod run;
 pub mod superellipse;
 pub mod superquadrics;
@@ -134,6 +136,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     kinematic::register(m)?;
     m.add_class::<PyPyRunner>()?;
     m.add_class::<compression::PyCompressionEngine>()?;
+    m.add_class::<peri_triax::PyPeriTriaxController>()?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;
@@ -167,6 +170,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(superquadrics::_contact_stats, m)?)?;
     m.add_function(wrap_pyfunction!(superquadrics::_voxel_porosity, m)?)?;
     m.add_function(wrap_pyfunction!(vtk::_vtk_write, m)?)?;
+    m.add_function(wrap_pyfunction!(vtk::_outlines2d, m)?)?;
+    m.add_function(wrap_pyfunction!(cell::_cell_get, m)?)?;
+    m.add_function(wrap_pyfunction!(cell::_cell_set, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -292,6 +292,24 @@ impl Omega {
         crate::with_scene!(&mut *g, s, D => s.dt = dt);
         Ok(())
     }
+    /// `O.periodic`: whether the scene is periodic in `O.cell` (see `sudodem._cell`).
+    #[getter]
+    fn periodic(&self, py: Python<'_>) -> bool {
+        let mut g = self.h.lock(py);
+        crate::with_scene!(&mut *g, s, D => s.periodic)
+    }
+    #[setter]
+    fn set_periodic(&self, py: Python<'_>, on: &Bound<'_, PyAny>) -> PyResult<()> {
+        let on = super::values::arg_bool(on, "O.periodic")?;
+        self.ensure_stopped("cannot change O.periodic")?;
+        super::cell::_cell_set(py, self.h.dim, "periodic", vec![if on { 1.0 } else { 0.0 }])
+    }
+    /// `O.cell`: the periodic cell (`hSize`, `trsf`, `velGrad`, `setBox`, strain measures; a
+    /// view, `sudodem._cell.Cell`).
+    #[getter]
+    fn cell(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(py.import("sudodem._cell")?.getattr("Cell")?.call1((self.h.dim,))?.unbind())
+    }
     /// Stop when reaching this iteration (0: off).
     #[getter]
     #[pyo3(name = "stopAtIter")]
@@ -317,24 +335,6 @@ impl Omega {
     #[getter]
     fn running(&self) -> bool {
         self.h.running.load(Ordering::SeqCst)
-    }
-    /// Always False: periodic cells are not available in sudodem yet (setting True says so).
-    #[getter]
-    fn periodic(&self) -> bool {
-        false
-    }
-    #[setter]
-    fn set_periodic(&self, py: Python<'_>, on: &Bound<'_, PyAny>) -> PyResult<()> {
-        let on = super::values::arg_bool(on, "O.periodic")?;
-        if on {
-            return Err(not_available(py, "O.periodic = True", "periodic cells"));
-        }
-        Ok(())
-    }
-    /// The periodic cell: not available in sudodem yet (raises `NotImplementedError` saying so).
-    #[getter]
-    fn cell(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        Err(not_available(py, "O.cell", "periodic cells"))
     }
     /// 2 or 3.
     #[getter]

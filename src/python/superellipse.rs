@@ -66,7 +66,7 @@ impl PySuperellipse {
     fn rxy(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
         Ok(self.get(py)?.0.rxy().to_vec())
     }
-    /// The same as `rxy` (SudoDEM's reference half-lengths: no particle growth here).
+    /// The same as `rxy` (SudoDEM's reference half-lengths; growth by `growParticles` is not tracked).
     #[getter]
     fn ref_rxy(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
         self.rxy(py)

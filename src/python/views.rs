@@ -70,6 +70,16 @@ impl PyInteraction {
     fn iter_made_real(&self, py: Python<'_>) -> PyResult<i64> {
         inter_get!(self, py, i, D => Ok(i.contact.as_ref().map(|c| c.iter_made_real).unwrap_or(-1)))
     }
+    /// `cellDist`: in a periodic scene, the integer shift s of the image of `id2` this
+    /// interaction sees (at pos₂ + hSize·s); zeros otherwise. A tuple of 3 (2 in 2D) integers.
+    #[getter]
+    #[pyo3(name = "cellDist")]
+    fn cell_dist(&self, py: Python<'_>) -> PyResult<Vec<i64>> {
+        inter_get!(self, py, i, D => {
+            let sign = if i.id1 == self.a { 1 } else { -1 };
+            Ok((0..<D as crate::math::Dim>::N).map(|k| sign * i.cell_dist[k] as i64).collect())
+        })
+    }
     /// Contact geometry (`ScGeom`), None if not touching.
     #[getter]
     fn geom(&self, py: Python<'_>) -> PyResult<Option<ScGeom>> {

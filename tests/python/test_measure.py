@@ -416,7 +416,6 @@ def test_2d_stress_void_ratio_volume_and_contact_fabric_of_a_square_lattice():
     assert u2.getVoidRatio2D() == pytest.approx((1 - ap) / ap, rel=1e-13)      # SudoDEM2D's default cellArea=1
     f = u2.getFabricTensorCN2D()
     assert (f[0, 0], f[1, 1], f[0, 1]) == pytest.approx((0.5, 0.5, 0.0), abs=1e-12)
-    with pytest.raises(NotImplementedError, match="getFabricTensorPO2D"):
-        u2.getFabricTensorPO2D()
+    assert u2.getFabricTensorPO2D() == Matrix2()  # disks have no long axis
     with pytest.raises(ValueError, match="z_dim"):
         u2.getStress2D(z_dim=0)

@@ -103,8 +103,8 @@ def test_environment_of_scripts(tmp_path):
     assert res["lsTmp"] == ["a", "b"]
     assert res["after_resetTime"] == [0, 0.0]
     assert res["after_load"] == it
-    for name, what in [("FlexCompressionEngine", "FlexCompressionEngine"), ("periodic", "O.periodic = True"),
-                       ("cell", "O.cell"), ("appendClumped", "O.bodies.appendClumped"),
+    for name, what in [("FlexCompressionEngine", "FlexCompressionEngine"), ("peri3d", "Peri3dController"),
+                       ("appendClumped", "O.bodies.appendClumped"),
                        ("fem", "sudodem._fem_utils")]:
         kind, msg = res["missing"][name]
         assert kind == "NotYetAvailableError" and what in msg and "not yet available in sudodem" in msg, (name, msg)

@@ -34,6 +34,10 @@ MindlinPhys = FrictPhys
 from . import utils  # noqa: E402
 from .utils import disk, wall, fwall, unbalancedForce, kineticEnergy, defaultMaterial, setContactFriction, calm, PWaveTimeStep  # noqa: E402
 from .. import qt, plot  # noqa: E402
+from . import vtk  # noqa: E402
+from .vtk import VTKRecorder  # noqa: E402
+from .render import snapshot  # noqa: E402
+from .._cell import Cell  # noqa: E402
 from .._missing import NotYetAvailableError, placeholders as _placeholders  # noqa: E402
 import sys as _sys  # noqa: E402
 #: SudoDEM2D names of features still to come: each raises NotYetAvailableError naming itself.
@@ -63,4 +67,5 @@ __all__ = [
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
     "TorqueEngine", "GravityEngine", "CentralGravityEngine", "AxialGravityEngine",
     "setNumThreads", "Quaternion", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "setContactFriction", "calm", "qt", "NotYetAvailableError",
+    "vtk", "VTKRecorder", "snapshot", "Cell",
 ] + sorted(_MISSING)

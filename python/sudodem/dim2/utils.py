@@ -6,7 +6,7 @@ from .._missing import placeholder as _placeholder
 
 __all__ = ["fwall", "disk", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "setContactFriction",
            "calm", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep", "getStress2D", "getVoidRatio2D", "getParticleVolume2D", "getFabricTensorCN2D",
-           "getFabricTensorPO2D"]
+           "getFabricTensorPO2D", "getMeanCN", "avgNumInteractions", "changeParticleSize2D", "growParticles"]
 
 
 def _O():
@@ -127,6 +127,55 @@ def getFabricTensorCN2D():
     return Matrix2(f[0][0], f[0][1], f[1][0], f[1][1])
 
 
-#: SudoDEM2D's particle-orientation fabric ``Σ u ⊗ u / N`` of the particles' long axes: disks have
-#: no long axis, so it waits for the 2D superellipses (calling it raises NotYetAvailableError).
-getFabricTensorPO2D = _placeholder("getFabricTensorPO2D", "2D superellipses")
+def getFabricTensorPO2D():
+    """Particle-orientation fabric of the 2D superellipses (SudoDEM2D's ``getFabricTensorPO2D``):
+    ``F = (1/N) Σ u ⊗ u`` over the N superellipses whose long axis is defined, ``u`` the unit
+    vector of the long axis in the world frame (the body's x axis when ``rx⁺ + rx⁻ ≥ ry⁺ + ry⁻``,
+    its y axis otherwise); disks and circles (equal axes) have no long axis and are left out.
+    Trace 1; a ``Matrix2`` (zero when no particle has a long axis)."""
+    import math
+    from ..minieigen import Matrix2
+    from .._core import Superellipse
+    f = [0.0, 0.0, 0.0]
+    n = 0
+    for b in _O().bodies:
+        if b is None or not isinstance(b.shape, Superellipse):
+            continue
+        r = list(b.shape.rxy)
+        lx, ly = r[0] + r[1], r[2] + r[3]
+        if abs(lx - ly) <= 1e-12 * max(lx, ly):
+            continue
+        t = float(b.state.ori) + (0.0 if lx > ly else 0.5 * math.pi)
+        c, s = math.cos(t), math.sin(t)
+        f[0] += c * c
+        f[1] += c * s
+        f[2] += s * s
+        n += 1
+    if n == 0:
+        return Matrix2()
+    return Matrix2(f[0] / n, f[1] / n, f[1] / n, f[2] / n)
+
+
+def avgNumInteractions(cutoff=0.0, skipFree=False, considerClumps=False):
+    """Coordination number ``Z = 2C/N`` of the 2D particles (as :func:`sudodem.utils.avgNumInteractions`)."""
+    z = _core._coordination(2, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree))
+    return 0.0 if z is None else z
+
+
+def getMeanCN():
+    """Mean coordination number of the 2D particles, ``2C/N`` (SudoDEM2D's ``getMeanCN``)."""
+    return avgNumInteractions()
+
+
+def growParticles(multiplier, updateMass=True, dynamicOnly=True):
+    """Scale every 2D particle (disks, superellipses) by ``multiplier`` about its mass centre;
+    with ``updateMass`` mass × multiplier² and polar inertia × multiplier⁴ (the body's density
+    and thickness kept). Walls are left alone. Returns the number of bodies grown."""
+    return _core._grow_particles(_a.real("multiplier", multiplier), _a.boolean("updateMass", updateMass),
+                                 _a.boolean("dynamicOnly", dynamicOnly), 2)
+
+
+def changeParticleSize2D(alpha):
+    """SudoDEM2D's ``changeParticleSize2D``: scale every dynamic particle by ``alpha`` (> 0)
+    about its mass centre, masses and inertias following (:func:`growParticles`)."""
+    return growParticles(alpha, True, True)

@@ -88,8 +88,7 @@ def attempt(name, f):
     except Exception as e:
         missing[name] = ["other: " + type(e).__name__, str(e)]
 attempt("FlexCompressionEngine", lambda: FlexCompressionEngine(goalr=1e5, goalz=1e5))
-attempt("periodic", lambda: setattr(O, "periodic", True))
-attempt("cell", lambda: O.cell.setBox((1, 1, 1)))
+attempt("peri3d", lambda: Peri3dController(goal=(-1e5, -1e5, -1e5, 0, 0, 0)))
 attempt("appendClumped", lambda: O.bodies.appendClumped([sphere((0, 0, 1), 0.1), sphere((0, 0, 1.1), 0.1)]))
 attempt("fem", lambda: __import__("sudodem._fem_utils"))
 attempt("hertz", lambda: SuperquadricsMat2(G=29e9, nu=0.15))

@@ -8,6 +8,9 @@
 //! surface point whose outward normal is `n`; for a GJK particle it is the kernel's support plus
 //! the margin. A new shape with a support map is therefore drawn with no further code.
 //!
+//! 2D scenes ([`plane`]) are written in the plane z = 0: particles as polygons of their outline
+//! (the same support-map sampling), contacts as lines, walls and finite walls as line cells.
+//!
 //! The XML files are laid out by the `vtkio` crate (inline base64-encoded binary arrays, a
 //! `UInt64` size header); the `.pvd` collection is plain XML written here.
 
@@ -22,6 +25,8 @@ use vtkio::model::{
     Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, PolyDataPiece, UnstructuredGridPiece, Version,
     VertexNumbers, Vtk,
 };
+
+pub mod plane;
 
 fn io_err(path: &Path, e: impl std::fmt::Display) -> SimError {
     SimError::Invalid(format!("VTK: cannot write '{}': {e}", path.display()))
@@ -98,7 +103,7 @@ pub fn tessellate(placed: &Placed<'_>, resolution: usize) -> SurfaceMesh {
     SurfaceMesh { points, triangles: grid_triangles(resolution) }
 }
 
-fn check_resolution(resolution: usize) -> Result<(), SimError> {
+pub(crate) fn check_resolution(resolution: usize) -> Result<(), SimError> {
     if !(2..=1000).contains(&resolution) {
         return Err(SimError::range("resolution", resolution, "must be 2..1000"));
     }
@@ -109,11 +114,11 @@ fn is_particle(s: &Shape3) -> bool {
     !matches!(s, Shape3::Wall(_) | Shape3::Facet(_))
 }
 
-fn flat(v: &[Vec3]) -> Vec<f64> {
+pub(crate) fn flat(v: &[Vec3]) -> Vec<f64> {
     v.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
 }
 
-fn export(data: DataSet, path: &Path) -> Result<(), SimError> {
+pub(crate) fn export(data: DataSet, path: &Path) -> Result<(), SimError> {
     if let Some(dir) = path.parent() {
         if !dir.as_os_str().is_empty() {
             std::fs::create_dir_all(dir).map_err(|e| io_err(path, e))?;
@@ -137,7 +142,7 @@ fn export(data: DataSet, path: &Path) -> Result<(), SimError> {
     std::fs::write(path, text).map_err(|e| io_err(path, e))
 }
 
-fn unstructured(
+pub(crate) fn unstructured(
     points: &[Vec3],
     cells: Vec<Vec<usize>>,
     cell_type: CellType,
@@ -157,13 +162,13 @@ fn unstructured(
     })
 }
 
-fn scalar_f(name: &str, v: Vec<f64>) -> Attribute {
+pub(crate) fn scalar_f(name: &str, v: Vec<f64>) -> Attribute {
     Attribute::scalars(name, 1).with_data(v)
 }
-fn scalar_i(name: &str, v: Vec<i32>) -> Attribute {
+pub(crate) fn scalar_i(name: &str, v: Vec<i32>) -> Attribute {
     Attribute::scalars(name, 1).with_data(v)
 }
-fn vector(name: &str, v: &[Vec3]) -> Attribute {
+pub(crate) fn vector(name: &str, v: &[Vec3]) -> Attribute {
     Attribute::generic(name, 3).with_data(flat(v))
 }
 
@@ -220,16 +225,16 @@ pub fn write_contacts(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), S
     let (mut id1, mut id2, mut fnorm, mut fs, mut depth, mut normal) = (vec![], vec![], vec![], vec![], vec![], vec![]);
     for i in &scene.interactions.list {
         let Some(c) = i.contact.as_deref() else { continue };
-        let end = |id: u32| {
+        let end = |id: u32, shift: Vec3| {
             let b = &scene.bodies[id as usize];
             if is_particle(&b.shape) {
-                b.state.pos
+                b.state.pos + shift
             } else {
                 c.geom.contact_point
             }
         };
-        points.push(end(i.id1));
-        points.push(end(i.id2));
+        points.push(end(i.id1, Vec3::zeros()));
+        points.push(end(i.id2, scene.image_shift(i)));
         id1.push(i.id1 as i32);
         id2.push(i.id2 as i32);
         fnorm.push(c.phys.kn * c.geom.depth + c.phys.normal_viscous);
@@ -438,11 +443,33 @@ impl Recorder {
     }
 }
 
+/// A scene that can be written as VTK files: one writer per [`Recorder`].
+pub trait VtkScene {
+    /// Write the particles (see [`write_particles`], [`plane::write_particles`]).
+    fn particles(&self, path: &Path, resolution: usize) -> Result<(), SimError>;
+    /// Write the contacts (see [`write_contacts`], [`plane::write_contacts`]).
+    fn contacts(&self, path: &Path) -> Result<(), SimError>;
+    /// Write the boundaries (see [`write_boundaries`], [`plane::write_boundaries`]).
+    fn boundaries(&self, path: &Path) -> Result<(), SimError>;
+}
+
+impl VtkScene for Scene<D3> {
+    fn particles(&self, path: &Path, resolution: usize) -> Result<(), SimError> {
+        write_particles(self, path, resolution)
+    }
+    fn contacts(&self, path: &Path) -> Result<(), SimError> {
+        write_contacts(self, path)
+    }
+    fn boundaries(&self, path: &Path) -> Result<(), SimError> {
+        write_boundaries(self, path)
+    }
+}
+
 /// Write the given recorders' files of this state, `<prefix><stem>.<iteration>.<ext>`, and
 /// add each to its collection `<prefix><stem>.pvd` at `time`. `prefix` is a path prefix
 /// (`out/vtk/run` gives `out/vtk/runparticles.100.vtu`). Returns the files written.
-pub fn record(
-    scene: &Scene<D3>,
+pub fn record<S: VtkScene>(
+    scene: &S,
     prefix: &str,
     iteration: u64,
     time: Real,
@@ -454,9 +481,9 @@ pub fn record(
     for &r in recorders {
         let file = PathBuf::from(format!("{prefix}{}.{iteration}.{}", r.stem(), r.ext()));
         match r {
-            Recorder::Particles => write_particles(scene, &file, resolution)?,
-            Recorder::Contacts => write_contacts(scene, &file)?,
-            Recorder::Boundaries => write_boundaries(scene, &file)?,
+            Recorder::Particles => scene.particles(&file, resolution)?,
+            Recorder::Contacts => scene.contacts(&file)?,
+            Recorder::Boundaries => scene.boundaries(&file)?,
         }
         let pvd_path = PathBuf::from(format!("{prefix}{}.pvd", r.stem()));
         let mut pvd = Pvd::load(&pvd_path);
