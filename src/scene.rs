@@ -213,6 +213,12 @@ impl<D: Space> Scene<D> {
         }
     }
 
+    /// Make the running [`Scene::advance`] return at the end of the current step (a driver
+    /// changes something between two steps, e.g. the engine list).
+    pub fn request_yield_after_step(&mut self) {
+        self.requests.yield_after_step = true;
+    }
+
     /// Tell the engines that bodies changed in a way they must notice (shape, mask, bounded).
     pub fn bodies_changed(&mut self) {
         self.bodies_version += 1;
@@ -403,6 +409,9 @@ impl<D: Space> Scene<D> {
             self.time += self.dt;
             if std::mem::take(&mut self.requests.stop) {
                 return Ok(Yield::Done);
+            }
+            if std::mem::take(&mut self.requests.yield_after_step) {
+                return Ok(Yield::Slice);
             }
         }
     }

@@ -64,6 +64,8 @@ pub struct StepRequests {
     /// The engine that just ran asks its driver to run its hook (e.g. a controller's
     /// `doneHook`): the scene yields [`crate::scene::Yield::External`] with its index.
     pub hook: bool,
+    /// Return from [`crate::scene::Scene::advance`] at the end of this step.
+    pub yield_after_step: bool,
 }
 
 /// One engine of the scene's loop.

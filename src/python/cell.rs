@@ -47,8 +47,10 @@ pub fn _cell_set(py: Python<'_>, dim: usize, name: &str, value: Vec<f64>) -> PyR
     let h = super::omega::global(dim);
     let mut g = h.lock(py);
     crate::with_scene!(&mut *g, s, D => {
-        if s.mid_step() {
-            return Err(PyValueError::new_err(format!("cannot change O.cell.{name} in the middle of a step")));
+        // From a PyRunner or a doneHook (between two engines) the cell may change: the engines
+        // after it see the new values, as in YADE.
+        if name == "periodic" && s.mid_step() {
+            return Err(PyValueError::new_err("cannot change O.periodic in the middle of a step"));
         }
         let c = &mut s.cell;
         match name {

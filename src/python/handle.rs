@@ -58,6 +58,9 @@ pub struct SceneHandle {
     pub error: Mutex<Option<PyErr>>,
     /// The Python engine objects, in the order of the scene's engine list.
     pub py_engines: Mutex<Vec<Py<PyAny>>>,
+    /// An engine list assigned from inside the running loop (a PyRunner or a `doneHook`): the
+    /// Python objects, applied by the driver at the end of the current step (as YADE does).
+    pub pending_engines: Mutex<Option<Vec<Py<PyAny>>>>,
     /// The Python material objects, by material id.
     pub py_materials: Mutex<Vec<Py<PyAny>>>,
     /// Bumped when the scene is replaced (`O.reset()`, `O.load`): body and interaction views made
@@ -81,6 +84,7 @@ impl SceneHandle {
             thread: Mutex::new(None),
             error: Mutex::new(None),
             py_engines: Mutex::new(vec![]),
+            pending_engines: Mutex::new(None),
             py_materials: Mutex::new(vec![]),
             run_target: std::sync::atomic::AtomicU64::new(u64::MAX),
             generation: std::sync::atomic::AtomicU64::new(0),

@@ -344,68 +344,36 @@ impl Omega {
     /// The engine list.
     #[getter]
     fn engines(&self, py: Python<'_>) -> Vec<Py<PyAny>> {
+        if let Some(p) = self.h.pending_engines.lock().unwrap().as_ref() {
+            return p.iter().map(|e| e.clone_ref(py)).collect();
+        }
         self.h.py_engines.lock().unwrap().iter().map(|e| e.clone_ref(py)).collect()
     }
+    /// Assigned from inside the running loop (a PyRunner, a `doneHook`), the new list replaces
+    /// the engines at the end of the current step (YADE's behaviour); otherwise at once.
     #[setter]
     fn set_engines(&self, py: Python<'_>, list: &Bound<'_, PyAny>) -> PyResult<()> {
-        self.ensure_stopped("cannot assign O.engines")?;
-        let items: Vec<Bound<'_, PyAny>> = list
-            .try_iter()
-            .map_err(|_| PyTypeError::new_err("O.engines must be a list of engines"))?
-            .collect::<PyResult<_>>()?;
-        let mut slots = Vec::with_capacity(items.len());
-        for (i, it) in items.iter().enumerate() {
-            let e = it.cast::<PyEngine>().map_err(|_| {
-                PyTypeError::new_err(format!("O.engines[{i}] must be an engine, got {}", type_name(it)))
-            })?;
-            e.borrow()
-                .check_dimension(py, self.h.dim)
-                .map_err(|err| PyValueError::new_err(format!("O.engines[{i}]: {}", err.value(py))))?;
-            let pe = e.borrow();
-            check_label(py, &pe.snapshot(py)?.label)?;
-            for f in &pe.functors {
-                if let Ok(pf) = f.bind(py).cast::<super::engines::PyFunctor>() {
-                    check_label(py, &pf.borrow().label.lock().unwrap().clone())?;
-                }
+        if super::run::in_drive() && self.h.running.load(Ordering::SeqCst) {
+            let items: Vec<Py<PyAny>> = list
+                .try_iter()
+                .map_err(|_| PyTypeError::new_err("O.engines must be a list of engines"))?
+                .map(|x| x.map(|x| x.unbind()))
+                .collect::<PyResult<_>>()?;
+            for (i, it) in items.iter().enumerate() {
+                let e = it.bind(py).cast::<PyEngine>().map_err(|_| {
+                    PyTypeError::new_err(format!("O.engines[{i}] must be an engine, got {}", type_name(it.bind(py))))
+                })?;
+                e.borrow()
+                    .check_dimension(py, self.h.dim)
+                    .map_err(|err| PyValueError::new_err(format!("O.engines[{i}]: {}", err.value(py))))?;
             }
-            drop(pe);
-            slots.push(e.borrow().snapshot(py)?);
-        }
-        // Old engines get their own copies; the new ones become views on the scene.
-        let old: Vec<Py<PyAny>> = self.h.py_engines.lock().unwrap().drain(..).collect();
-        for e in old {
-            let pe = e.bind(py).cast::<PyEngine>()?.borrow();
-            if let Ok(slot) = pe.snapshot(py) {
-                *pe.inner.lock().unwrap() = EngineInner::Detached(slot);
-            }
-        }
-        {
+            *self.h.pending_engines.lock().unwrap() = Some(items);
             let mut g = self.h.lock(py);
-            crate::with_scene!(&mut *g, s, D => {
-                s.engines = slots;
-                s.engine_cursor = 0;
-            });
+            crate::with_scene!(&mut *g, s, D => s.request_yield_after_step());
+            return Ok(());
         }
-        let mut new = Vec::with_capacity(items.len());
-        for (k, it) in items.iter().enumerate() {
-            let pe = it.cast::<PyEngine>()?.borrow();
-            *pe.inner.lock().unwrap() = EngineInner::Attached(self.h.clone(), k);
-            new.push(it.clone().unbind());
-        }
-        *self.h.py_engines.lock().unwrap() = new;
-        // Labels become script variables (builtins), as in SudoDEM.
-        for it in &items {
-            let pe = it.cast::<PyEngine>()?.borrow();
-            let label = pe.snapshot(py)?.label;
-            set_builtin(py, &label, &it.clone().unbind())?;
-            for f in &pe.functors {
-                if let Ok(pf) = f.bind(py).cast::<super::engines::PyFunctor>() {
-                    let l = pf.borrow().label.lock().unwrap().clone();
-                    set_builtin(py, &l, f)?;
-                }
-            }
-        }
-        Ok(())
+        self.ensure_stopped("cannot assign O.engines")?;
+        self.assign_engines(py, list)
     }
     /// Bodies.
     #[getter]
@@ -532,6 +500,69 @@ impl Omega {
         let mut g = self.h.lock(py);
         *g = if self.h.dim == 2 { AnyScene::D2(Scene::new()) } else { AnyScene::D3(Scene::new()) };
         self.h.generation.fetch_add(1, Ordering::SeqCst);
+        Ok(())
+    }
+}
+
+impl Omega {
+    /// Replace the engine list now (the loop is not running, or is between two steps).
+    pub(crate) fn assign_engines(&self, py: Python<'_>, list: &Bound<'_, PyAny>) -> PyResult<()> {
+        let items: Vec<Bound<'_, PyAny>> = list
+            .try_iter()
+            .map_err(|_| PyTypeError::new_err("O.engines must be a list of engines"))?
+            .collect::<PyResult<_>>()?;
+        let mut slots = Vec::with_capacity(items.len());
+        for (i, it) in items.iter().enumerate() {
+            let e = it.cast::<PyEngine>().map_err(|_| {
+                PyTypeError::new_err(format!("O.engines[{i}] must be an engine, got {}", type_name(it)))
+            })?;
+            e.borrow()
+                .check_dimension(py, self.h.dim)
+                .map_err(|err| PyValueError::new_err(format!("O.engines[{i}]: {}", err.value(py))))?;
+            let pe = e.borrow();
+            check_label(py, &pe.snapshot(py)?.label)?;
+            for f in &pe.functors {
+                if let Ok(pf) = f.bind(py).cast::<super::engines::PyFunctor>() {
+                    check_label(py, &pf.borrow().label.lock().unwrap().clone())?;
+                }
+            }
+            drop(pe);
+            slots.push(e.borrow().snapshot(py)?);
+        }
+        // Old engines get their own copies; the new ones become views on the scene.
+        let old: Vec<Py<PyAny>> = self.h.py_engines.lock().unwrap().drain(..).collect();
+        for e in old {
+            let pe = e.bind(py).cast::<PyEngine>()?.borrow();
+            if let Ok(slot) = pe.snapshot(py) {
+                *pe.inner.lock().unwrap() = EngineInner::Detached(slot);
+            }
+        }
+        {
+            let mut g = self.h.lock(py);
+            crate::with_scene!(&mut *g, s, D => {
+                s.engines = slots;
+                s.engine_cursor = 0;
+            });
+        }
+        let mut new = Vec::with_capacity(items.len());
+        for (k, it) in items.iter().enumerate() {
+            let pe = it.cast::<PyEngine>()?.borrow();
+            *pe.inner.lock().unwrap() = EngineInner::Attached(self.h.clone(), k);
+            new.push(it.clone().unbind());
+        }
+        *self.h.py_engines.lock().unwrap() = new;
+        // Labels become script variables (builtins), as in SudoDEM.
+        for it in &items {
+            let pe = it.cast::<PyEngine>()?.borrow();
+            let label = pe.snapshot(py)?.label;
+            set_builtin(py, &label, &it.clone().unbind())?;
+            for f in &pe.functors {
+                if let Ok(pf) = f.bind(py).cast::<super::engines::PyFunctor>() {
+                    let l = pf.borrow().label.lock().unwrap().clone();
+                    set_builtin(py, &l, f)?;
+                }
+            }
+        }
         Ok(())
     }
 }

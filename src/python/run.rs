@@ -70,6 +70,22 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: 
             let mut g = h.lock_nogil();
             crate::with_scene!(&mut *g, s, D => (s.advance(target, &h.stop, Some(Duration::from_millis(20))), s.iter))
         };
+        // An engine list assigned from inside the loop replaces the engines between two steps.
+        if h.pending_engines.lock().unwrap().is_some() {
+            let between = { crate::with_scene!(&*h.lock_nogil(), s, D => !s.mid_step()) };
+            if between {
+                Python::attach(|py| -> PyResult<()> {
+                    let Some(items) = h.pending_engines.lock().unwrap().take() else { return Ok(()) };
+                    let list = pyo3::types::PyList::new(py, items.iter().map(|e| e.bind(py)))?;
+                    super::omega::Omega { h: h.clone() }.assign_engines(py, list.as_any())?;
+                    // The new engines run from their first at the next step.
+                    for e in h.py_engines.lock().unwrap().iter() {
+                        e.bind(py).cast::<super::engines::PyEngine>()?.borrow().sync_functors(py)?;
+                    }
+                    Ok(())
+                })?;
+            }
+        }
         match r.map_err(sim_err)? {
             Yield::Done => {
                 if let Some(r) = bar.as_mut().and_then(|b| b.update(iter, true)) {

@@ -228,3 +228,27 @@ def test_2d_ellipse_layers_in_sudodem2d_style(tmp_path):
     assert res["finite"] and res["inside"]
     # resting on the floor: no ellipse deeper than its semi-minor axis minus a small overlap
     assert res["ymin"] > 0.19 and res["contacts"] > 60 and res["vmax"] < 0.05
+
+
+def test_2d_periodic_consolidation_and_biaxial_shear_of_disks(tmp_path):
+    res = run_script("peri_consol_disks.py", tmp_path, launcher="sudodem2d")
+    c = res["consol"]
+    # doneHook ran when both stresses were within relStressTol = 1e-3 of -100 kPa, unbalanced < 1e-3
+    for s in c["stress"]:
+        assert s == pytest.approx(-1e5, rel=1e-3)
+    assert c["unbalanced"] <= 1e-3 and c["iter"] > 1000
+    assert c["trsf_before"] < 0.7                      # the gas was compressed
+    assert res["n_engines"] == 4                       # O.engines[:4] assigned inside the hook
+    # Love–Weber stress of the cell (branch vectors through the faces) = the controller's
+    assert res["love_weber"][0] == pytest.approx(c["stress"][0], rel=1e-9)
+    assert res["love_weber"][1] == pytest.approx(c["stress"][1], rel=1e-9)
+    assert res["cross"] > 10 and res["contacts"] > 500
+    assert 0.80 < res["phi"] < 0.88                    # frictionless polydisperse disks: near RCP
+    assert res["loaded_trsf"] == 1.0                   # trsf reset before the save
+    for k, (ex, ey, sx, sy) in enumerate(res["shear"]):
+        # true strain at 0.05/s (the rate set at a step deforms the cell from the next one)
+        assert ey == pytest.approx(-0.05 * 5e-5 * (1000 * (k + 1) - 1), abs=1e-9)
+        assert sx == pytest.approx(-1e5, rel=0.02)     # lateral stress held
+    sy = [r[3] for r in res["shear"]]
+    assert all(b < a for a, b in zip(sy, sy[1:])) and sy[-1] < -2e5   # axial load grows
+    assert res["shear"][-1][0] > 0                     # the packing expands laterally
