@@ -10,6 +10,12 @@
 //! - `STATE` (path of the settled state, default /work/shared/bench/data/s1_settled_state.txt.gz),
 //! - `REPEAT` (1): run the timed protocol this many times, each from a freshly built scene.
 //! - `LAW` (`linear`): `hertz` runs the Hertz–Mindlin variant of the bed (`s1::build_with_law`).
+//! - `PERIODIC` (0): 1 runs the same bed in a periodic cell of the box's width and depth (height
+//!   1 m, far above the bed) instead of its four side walls; the floor stays (issue 14's benchmark:
+//!   the cost of the periodic collider and of the contacts through the faces). Without its side
+//!   walls the bed is no longer in equilibrium (the walls carried its lateral thrust, which the
+//!   images take up only after it rearranges): settle it first with `SETTLE`.
+//! - `SETTLE` (0): untimed steps before the warm-up (both variants, so that they compare).
 //! - `DUMP` (unset): write the final state of the (last) run to this path, in the format of the
 //!   start state (id x y z radius vx vy vz wx wy wz), for comparison with YADE's.
 //!
@@ -134,12 +140,22 @@ fn main() {
     let repeat: usize = param("REPEAT", "1").parse().expect("REPEAT");
     let path = param("STATE", DEFAULT_STATE);
     let law = param("LAW", "linear");
+    let periodic = param("PERIODIC", "0") == "1";
+    let settle: u64 = param("SETTLE", "0").parse().expect("SETTLE");
     assert!(law == "linear" || law == "hertz", "LAW must be linear or hertz, got {law}");
     sudodem::parallel::set_num_threads(threads).expect("thread count");
     let rows = read_state(&path);
     let n = rows.len();
     for _ in 0..repeat {
         let mut s = build_with_law(&rows, law == "hertz");
+        if periodic {
+            for id in 1..5 {
+                s.erase_body(sudodem::body::BodyId(id)).unwrap(); // the side walls
+            }
+            s.periodic = true;
+            s.cell.set_box(&[s1::L, s1::L, 1.0]).unwrap();
+        }
+        s.run(settle).unwrap();
         let t_w = Instant::now();
         s.run(warmup).unwrap();
         let warm_s = t_w.elapsed().as_secs_f64();
@@ -154,11 +170,12 @@ fn main() {
         let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
         let load: Vec<&str> = load.split_whitespace().take(3).collect();
         println!(
-            "RESULT {{\"scene\": \"S1\", \"code\": \"sudodem-rs\", \"law\": \"{}\", \"threads\": {}, \"nsteps\": {}, \"warmup\": {}, \
+            "RESULT {{\"scene\": \"S1\", \"code\": \"sudodem-rs\", \"law\": \"{}\", \"periodic\": {}, \"threads\": {}, \"nsteps\": {}, \"warmup\": {}, \
              \"n_particles\": {}, \"wall_s\": {:.4}, \"cpu_s\": {:.2}, \"us_per_particle_step\": {:.4}, \
              \"us_per_particle_step_cpu\": {:.4}, \"us_per_contact_step\": {:.4}, \"contacts_avg\": {}, \
              \"warmup_wall_s\": {:.3}, \"start\": {}, \"end\": {}, \"loadavg\": [{}]}}",
             law,
+            periodic,
             sudodem::parallel::num_threads(),
             nsteps,
             warmup,

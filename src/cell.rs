@@ -48,6 +48,9 @@ pub struct Cell {
     pub ref_size: Vec3,
     /// `homoDeform`: > 0 bodies follow the cell's deformation (module docs), 0 they do not.
     pub homo_deform: i32,
+    /// `hSize` when the contact forces were last computed (the interaction loop records it): a
+    /// controller running after the integrator knows how much strain its measurement has not seen.
+    pub h_at_forces: Mat3,
 }
 
 impl Cell {
@@ -62,6 +65,7 @@ impl Cell {
             prev_vel_grad: Mat3::zeros(),
             ref_size: Vec3::new(1.0, 1.0, 1.0),
             homo_deform: 2,
+            h_at_forces: Mat3::identity(),
         }
     }
 
@@ -83,6 +87,7 @@ impl Cell {
             r[k] = size[k];
         }
         self.h = h;
+        self.h_at_forces = h;
         self.ref_size = r;
         self.trsf = Mat3::identity();
         Ok(())
@@ -102,6 +107,7 @@ impl Cell {
             return Err(SimError::range("hSize", format!("{h:?}"), "must be finite with a positive determinant"));
         }
         self.h = h;
+        self.h_at_forces = h;
         Ok(())
     }
 

@@ -213,6 +213,18 @@ impl<D: Space> Scene<D> {
         }
     }
 
+    /// In a periodic scene, the translation that brings a point at `pos` into the cell
+    /// (`wrapPt(pos) − pos`, a whole cell vector); zero otherwise. Output uses it to draw the
+    /// bodies wrapped.
+    pub fn wrap_offset(&self, pos: &D::V) -> D::V {
+        if self.periodic {
+            let p = crate::cell::to3(pos);
+            crate::cell::from3(&(self.cell.wrap_pt(&p) - p))
+        } else {
+            D::V::zero()
+        }
+    }
+
     /// Make the running [`Scene::advance`] return at the end of the current step (a driver
     /// changes something between two steps, e.g. the engine list).
     pub fn request_yield_after_step(&mut self) {
@@ -375,6 +387,7 @@ impl<D: Space> Scene<D> {
                     Engine::Kinematic(k) => k.run(&mut self.step_context(gravity)),
                     Engine::Compression(c) => c.run(&mut self.step_context(gravity)),
                     Engine::PeriTriax(c) => c.run(&mut self.step_context(gravity)),
+                    Engine::PeriIso(c) => c.run(&mut self.step_context(gravity)),
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {

@@ -96,7 +96,7 @@ class FrictPhys:
     normalForce: Any; shearForce: Any; normalViscous: Any; shearViscous: Any
     moment_bending: Any; moment_twist: Any; kr: float; ktw: float
 class Interaction(_Serializable):
-    id1: int; id2: int; isReal: bool; iterMadeReal: int
+    id1: int; id2: int; isReal: bool; iterMadeReal: int; cellDist: List[int]
     geom: Optional[ScGeom]; phys: Optional[FrictPhys]
 
 class BodyContainer:
@@ -141,7 +141,7 @@ class ForceContainer:
 class Omega:
     iter: int; time: float; realtime: float; dt: float; stopAtIter: int; stopAtTime: float; numThreads: int
     running: bool; periodic: bool; dim: int
-    cell: Any  # periodic cells: not yet available (raises NotYetAvailableError)
+    cell: Any  # sudodem._cell.Cell: the periodic cell
     def resetTime(self) -> None: ...
     def labeledEngine(self, label: str) -> "Engine": ...
     def lsTmp(self) -> List[str]: ...
@@ -217,6 +217,18 @@ class RotationEngine(Engine):
 class ForceEngine(Engine):
     ids: List[int]; force: Any
     def __init__(self, **kwargs: Any) -> None: ...
+class PeriTriaxController(Engine):
+    dynCell: bool; goal: Any; stressMask: int; maxStrainRate: Any; maxUnbalanced: float
+    absStressTol: float; relStressTol: float; growDamping: float; globUpdate: int; doneHook: str; z_dim: float
+    stress: Any; strain: Any; strainRate: Any; stiff: Any; stressTensor: Any; currUnbalanced: float; externalWork: float
+    def __init__(self, **kwargs: Any) -> None: ...
+class PeriIsoCompressor(Engine):
+    stresses: List[float]; state: int; keepProportions: bool; sigma: float; maxUnbalanced: float
+    doneHook: str; maxStrainRate: float; relStressTol: float; growDamping: float; globalUpdateInt: int
+    currUnbalanced: float; avgStiffness: float; charLen: float; maxSpan: float; z_dim: float
+    def __init__(self, **kwargs: Any) -> None: ...
+def _cell_get(dim: int) -> dict: ...
+def _cell_set(dim: int, name: str, value: Sequence[float]) -> None: ...
 class CompressionEngine(Engine):
     goalx: float; goaly: float; goalz: float; gain_alpha: float; max_vel: float
     f_threshold: float; fmin_threshold: float; unbf_tol: float; iterate_num_max: int; solve_num_max: int

@@ -14,7 +14,6 @@ FEATURES = {
     "Disp2DPropLoadEngine": "laboratory box tests",
     "ServoPIDController": "kinematic engines",
     # periodic cells
-    "PeriIsoCompressor": "periodic cells",
     "Peri3dController": "periodic cells",
     # contact laws
     # membranes

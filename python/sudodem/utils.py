@@ -140,8 +140,9 @@ def getStress(volume=0):
     """Love–Weber stress of the assembly, Eq. (38) of the paper: ``σ = −(1/V) Σ_c f ⊗ l`` over the
     contacts, ``f`` the force on the second body and ``l`` the branch vector from the first body's
     mass centre (from the contact point for walls and facets) to the second's; **compression is
-    negative** (as SudoDEM/YADE). ``volume`` ≤ 0 (default 0) takes the volume of the box enclosing
-    the particles. Returns a ``Matrix3`` (zero without particles)."""
+    negative** (as SudoDEM/YADE). ``volume`` ≤ 0 (default 0) takes the periodic cell's volume in a
+    periodic scene (branch vectors then reach the periodic images), else the volume of the box
+    enclosing the particles. Returns a ``Matrix3`` (zero without particles)."""
     from .minieigen import Matrix3
     s = _core._stress(3, _a.real("volume", volume))
     return Matrix3(*s) if s is not None else Matrix3()

@@ -265,6 +265,9 @@ impl InteractionLoop {
                 }
             });
         }
+        if let Some(c) = scene.cell.as_deref_mut() {
+            c.h_at_forces = c.h;
+        }
         let this = &*self;
         let sph = &spheres;
         let pos_ref = &poses;

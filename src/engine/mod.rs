@@ -14,7 +14,7 @@ pub use custom::CustomEngine;
 pub use interaction_loop::InteractionLoop;
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
-pub use peri_triax::PeriTriaxController;
+pub use peri_triax::{cell_stress, PeriIsoCompressor, PeriTriaxController};
 pub use periodic::PeriodicSchedule;
 
 use crate::body::Body;
@@ -96,6 +96,8 @@ pub enum Engine {
     Compression(Box<CompressionEngine>),
     /// `PeriTriaxController`: stress/strain control of the periodic cell.
     PeriTriax(Box<PeriTriaxController>),
+    /// `PeriIsoCompressor`: isotropic compression of the periodic cell through a list of stresses.
+    PeriIso(Box<PeriIsoCompressor>),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -130,6 +132,7 @@ impl EngineSlot {
             Engine::Kinematic(k) => k.class_name(),
             Engine::Compression(_) => "CompressionEngine",
             Engine::PeriTriax(_) => "PeriTriaxController",
+            Engine::PeriIso(_) => "PeriIsoCompressor",
         }
     }
 }

@@ -10,8 +10,11 @@
 //!   σ_kk to `goal[k]` if the packing deformed affinely, Δε = (goal − σ_kk)/K_k with the affine
 //!   stiffness K_k = (1/V) Σ_c k_n n_k² l_k², is applied at the rate
 //!   (1 − `growDamping`)·Δε/Δt, capped at `maxStrainRate[k]` (the cap alone while no contact
-//!   carries load along k). The packing's true stiffness is below the affine one, so the stress
-//!   approaches its goal from one side without overshoot.
+//!   carries load along k). The strain the cell already went through since the forces were
+//!   computed (when the integrator runs between the interaction loop and this engine, as in
+//!   SudoDEM's scripts) is subtracted from Δε: without it the two-step delay makes the servo
+//!   oscillate. The packing's true stiffness is below the affine one, so the stress approaches its
+//!   goal from one side.
 //! - **strain-controlled**: the cell is deformed at up to `maxStrainRate[k]` towards the true strain
 //!   `goal[k]` = ln F_kk (F = `O.cell.trsf`), reaching it exactly.
 //!
@@ -102,6 +105,106 @@ impl Default for PeriTriaxController {
     }
 }
 
+/// The Love–Weber stress of a periodic cell of `volume` (compression negative; branch vectors to
+/// the periodic images) and the affine stiffness (1/V) Σ_c k_n n_k² l_k² per axis.
+#[allow(clippy::needless_range_loop)]
+pub fn cell_stress<D: Space>(
+    bodies: &[crate::body::Body<D>],
+    interactions: &crate::interaction::Interactions<D>,
+    cell: &crate::cell::Cell,
+    volume: Real,
+) -> ([[Real; 3]; 3], [Real; 3]) {
+    let n = D::N;
+    let mut s = [[0.0; 3]; 3];
+    let mut k_aff = [0.0; 3];
+    for i in interactions.list.iter() {
+        let Some(c) = i.contact.as_deref() else { continue };
+        let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+        let shift: D::V = if i.cell_dist != [0; 3] { from3(&cell.shift_vector(&i.cell_dist)) } else { D::V::zero() };
+        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
+        let l = b2.state.pos + shift - from;
+        let f = c.force_on_2();
+        for a in 0..n {
+            for b in 0..n {
+                s[a][b] -= f.get(a) * l.get(b) / volume;
+            }
+            let nk = c.geom.normal.get(a);
+            k_aff[a] += c.phys.kn * nk * nk * l.get(a) * l.get(a) / volume;
+        }
+    }
+    (s, k_aff)
+}
+
+/// `PeriIsoCompressor` (YADE's): isotropic compression of the periodic cell through a list of
+/// stresses (compression negative), the next one once the current one holds within `relStressTol`
+/// with the unbalanced force below `maxUnbalanced`; `doneHook` after the last, when the cell stops
+/// (the diagonal of `velGrad` is zeroed). The servo of
+/// [`PeriTriaxController`] with every axis stress-controlled: with `keepProportions` one strain
+/// rate for all axes, from the mean stress and the mean stiffness (the cell keeps its shape; the
+/// goal is then reached when the mean stress is within the tolerance); without, each axis by
+/// itself. The strain per step is capped at `maxStrainRate`·Δt.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PeriIsoCompressor {
+    /// `stresses`: the successive goals \[Pa\] (compression negative).
+    pub stresses: Vec<Real>,
+    /// `state`: index of the current goal (= `stresses.len()` when done).
+    pub state: usize,
+    /// `keepProportions`: one rate for all axes.
+    pub keep_proportions: bool,
+    /// `sigma`: the mean stress (read-only).
+    pub sigma: Real,
+    /// The servo (its goal, tolerances, damping, `maxUnbalanced`, `doneHook`, `z_dim`, rates).
+    pub servo: PeriTriaxController,
+}
+
+impl Default for PeriIsoCompressor {
+    fn default() -> Self {
+        let servo = PeriTriaxController { stress_mask: 7, rel_stress_tol: 1e-3, max_strain_rate: [0.5; 3], ..Default::default() };
+        PeriIsoCompressor { stresses: vec![], state: 0, keep_proportions: true, sigma: 0.0, servo }
+    }
+}
+
+impl PeriIsoCompressor {
+    /// One step.
+    pub fn run<D: Space>(&mut self, ctx: &mut StepContext<'_, D>) -> Result<(), SimError> {
+        if self.state >= self.stresses.len() {
+            return Ok(());
+        }
+        let goal = self.stresses[self.state];
+        let n = D::N;
+        self.servo.stress_mask = (1 << n) - 1;
+        self.servo.goal = [goal; 3];
+        let hook = std::mem::take(&mut self.servo.done_hook);
+        let last = self.state + 1 == self.stresses.len();
+        if last {
+            self.servo.done_hook = hook.clone();
+        }
+        let was_reached = self.servo.reached;
+        let r = self.servo.run_with(ctx, self.keep_proportions);
+        if !last {
+            self.servo.done_hook = hook;
+        }
+        r?;
+        self.sigma = self.servo.stress[..n].iter().sum::<Real>() / n as Real;
+        if self.servo.reached && !was_reached {
+            self.state += 1;
+            self.servo.reached = false;
+            if !last {
+                ctx.requests.hook = false;
+            } else if let Some(cell) = ctx.cell.as_deref_mut() {
+                // Done: the cell stops (its diagonal rates are zeroed).
+                let mut l = cell.vel_grad;
+                for k in 0..n {
+                    l[(k, k)] = 0.0;
+                }
+                cell.set_vel_grad(l)?;
+                self.servo.strain_rate = [0.0; 3];
+            }
+        }
+        Ok(())
+    }
+}
+
 impl PeriTriaxController {
     /// Is axis k stress-controlled?
     pub fn stress_controlled(&self, k: usize) -> bool {
@@ -118,8 +221,14 @@ impl PeriTriaxController {
     }
 
     /// One step (module docs). Errors without a periodic cell.
-    #[allow(clippy::needless_range_loop)] // tensor components by index
     pub fn run<D: Space>(&mut self, ctx: &mut StepContext<'_, D>) -> Result<(), SimError> {
+        self.run_with(ctx, false)
+    }
+
+    /// One step; with `isotropic` every stress-controlled axis gets the rate of the mean stress
+    /// and the mean stiffness.
+    #[allow(clippy::needless_range_loop)] // tensor components by index
+    pub fn run_with<D: Space>(&mut self, ctx: &mut StepContext<'_, D>, isotropic: bool) -> Result<(), SimError> {
         let dt = ctx.dt;
         let n = D::N;
         let Some(cell) = ctx.cell.as_deref_mut() else {
@@ -131,24 +240,7 @@ impl PeriTriaxController {
         if !(volume.is_finite() && volume > 0.0) {
             return Err(SimError::range("the cell's volume", volume, "must be > 0"));
         }
-        // Stress and affine stiffness from the contacts (branch vectors to the periodic images).
-        let mut s = [[0.0; 3]; 3];
-        let mut k_aff = [0.0; 3];
-        for i in ctx.interactions.list.iter() {
-            let Some(c) = i.contact.as_deref() else { continue };
-            let (b1, b2) = (&ctx.bodies[i.id1 as usize], &ctx.bodies[i.id2 as usize]);
-            let shift: D::V = if i.cell_dist != [0; 3] { from3(&cell.shift_vector(&i.cell_dist)) } else { D::V::zero() };
-            let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
-            let l = b2.state.pos + shift - from;
-            let f = c.force_on_2();
-            for a in 0..n {
-                for b in 0..n {
-                    s[a][b] -= f.get(a) * l.get(b) / volume;
-                }
-                let nk = c.geom.normal.get(a);
-                k_aff[a] += c.phys.kn * nk * nk * l.get(a) * l.get(a) / volume;
-            }
-        }
+        let (s, k_aff) = cell_stress(ctx.bodies, ctx.interactions, cell, volume);
         self.stress_tensor = s;
         for k in 0..n {
             self.stress[k] = s[k][k];
@@ -163,13 +255,32 @@ impl PeriTriaxController {
         self.steps += 1;
         // The reached state (before this step's correction).
         let mut ok = self.curr_unbalanced.is_finite() && self.curr_unbalanced <= self.max_unbalanced;
+        let (mut s, mut k_aff) = (s, k_aff);
+        let unseen_of = |k: usize| (cell.h[(k, k)] / cell.h_at_forces[(k, k)]).ln();
+        let mut unseen = [unseen_of(0), unseen_of(1), unseen_of(2)];
+        if isotropic {
+            // One rate for all axes: the mean stress, stiffness and unseen strain on every axis.
+            let sm = (0..n).map(|k| s[k][k]).sum::<Real>() / n as Real;
+            let km = k_aff[..n].iter().sum::<Real>() / n as Real;
+            let um = unseen[..n].iter().sum::<Real>() / n as Real;
+            // (the reached state is judged on the mean stress: the cell keeps its proportions,
+            // so the axes cannot each be at the goal in an anisotropic packing)
+            for k in 0..n {
+                s[k][k] = sm;
+                k_aff[k] = km;
+                unseen[k] = um;
+            }
+        }
         for k in 0..n {
             let max_rate = self.max_strain_rate[k].abs();
             let rate = if self.stress_controlled(k) {
                 let err = self.goal[k] - s[k][k];
                 ok &= err.abs() <= self.tolerance(k);
                 if k_aff[k] > 0.0 {
-                    (1.0 - self.grow_damping) * err / (k_aff[k] * dt)
+                    // The strain the cell went through since the forces were computed (the
+                    // integrator ran in between when it comes before this engine) is already on
+                    // its way: its affine stress is subtracted from the correction.
+                    (1.0 - self.grow_damping) * (err - k_aff[k] * unseen[k]) / (k_aff[k] * dt)
                 } else {
                     err.signum() * max_rate
                 }

@@ -90,10 +90,12 @@ pub fn particles_box_volume<D: Space>(scene: &Scene<D>) -> Option<Real> {
     particles_box(scene).map(|(lo, hi)| (0..D::N).map(|i| hi[i] - lo[i]).product())
 }
 
-/// `volume` when it is given and > 0, else [`particles_box_volume`].
+/// `volume` when it is given and > 0, else the periodic cell's volume (area in 2D) in a periodic
+/// scene, else [`particles_box_volume`].
 pub(crate) fn volume_or_box<D: Space>(scene: &Scene<D>, volume: Option<Real>) -> Option<Real> {
     match volume {
         Some(v) if v > 0.0 => Some(v),
+        _ if scene.periodic => Some(scene.cell.volume()),
         _ => particles_box_volume(scene),
     }
 }

@@ -69,7 +69,7 @@ pub(crate) fn get_attr(py: Python<'_>, c: &CompressionEngine, name: &str) -> PyR
 }
 
 /// A number ≥ 0 (finite).
-fn nonneg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<f64> {
+pub(crate) fn nonneg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<f64> {
     let x = arg_f64(v, what)?;
     if !(x.is_finite() && x >= 0.0) {
         return Err(PyValueError::new_err(format!("{what} = {x} is out of range: must be a finite number >= 0")));

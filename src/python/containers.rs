@@ -233,9 +233,16 @@ impl BodyContainer {
         let l: Vec<PyBody> = alive.into_iter().map(|k| PyBody::attached(self.h.clone(), k)).collect();
         Ok(PyList::new(py, l)?.into_any().try_iter()?.into_any().unbind())
     }
-    /// Positions of all bodies as an (N, dim) array.
-    fn positions(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.bulk(py, |g| crate::with_scene!(g, s, D => (s.bodies.len(), D::N, s.bodies.iter().flat_map(|b| b.state.pos.to_vec()).collect())))
+    /// Positions of all bodies as an (N, dim) array; `wrapped=True`: in a periodic scene each
+    /// position wrapped into the cell (`O.cell.wrapPt`; positions themselves are never wrapped).
+    #[pyo3(signature = (wrapped = false))]
+    fn positions(&self, py: Python<'_>, wrapped: bool) -> Py<PyArray2<f64>> {
+        self.bulk(py, |g| {
+            crate::with_scene!(g, s, D => (s.bodies.len(), D::N, s.bodies.iter().flat_map(|b| {
+                let w = if wrapped { s.wrap_offset(&b.state.pos) } else { <D as Dim>::V::zero() };
+                (b.state.pos + w).to_vec()
+            }).collect()))
+        })
     }
     /// Velocities of all bodies as an (N, dim) array.
     fn velocities(&self, py: Python<'_>) -> Py<PyArray2<f64>> {

@@ -137,6 +137,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPyRunner>()?;
     m.add_class::<compression::PyCompressionEngine>()?;
     m.add_class::<peri_triax::PyPeriTriaxController>()?;
+    m.add_class::<peri_triax::PyPeriIsoCompressor>()?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;

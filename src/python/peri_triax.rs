@@ -2,9 +2,10 @@
 //! [`crate::engine::PeriTriaxController`]; its `doneHook` runs in the namespace of the script
 //! that created the controller.
 
+use super::compression::nonneg;
 use super::engines::{caller_globals, detached, vec_arg, vec_to_py, PyEngine};
 use super::values::{arg_bool, arg_f64, arg_int};
-use crate::engine::{Engine, PeriTriaxController};
+use crate::engine::{Engine, PeriIsoCompressor, PeriTriaxController};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -45,14 +46,6 @@ pub(crate) fn get_attr(py: Python<'_>, c: &PeriTriaxController, dim: usize, name
         "mass" => o(f64::NAN.into_py_any(py)?),
         _ => Ok(None),
     }
-}
-
-fn nonneg(v: &Bound<'_, PyAny>, what: &str) -> PyResult<f64> {
-    let x = arg_f64(v, what)?;
-    if !(x.is_finite() && x >= 0.0) {
-        return Err(PyValueError::new_err(format!("{what} = {x} is out of range: must be a finite number >= 0")));
-    }
-    Ok(x)
 }
 
 /// Set attribute `name` (false: no such settable attribute).
@@ -123,20 +116,98 @@ impl PyPeriTriaxController {
     }
 }
 
-impl PyPeriTriaxController {
-    /// Run the `doneHook` (from the simulation loop).
-    pub fn run_hook(slf: &Bound<'_, Self>) -> PyResult<()> {
-        let py = slf.py();
-        let hook = slf.as_super().borrow().with(py, |s, _| match &s.engine {
-            Engine::PeriTriax(c) => Ok(c.done_hook.clone()),
-            _ => Ok(String::new()),
-        })?;
-        if hook.is_empty() {
-            return Ok(());
-        }
+/// Run the `doneHook` of a periodic controller (from the simulation loop), in the namespace of
+/// the script that created it; false when `e` is not one.
+pub fn run_hook(e: &Bound<'_, PyAny>) -> PyResult<bool> {
+    let py = e.py();
+    let (base, globals) = if let Ok(c) = e.cast::<PyPeriTriaxController>() {
+        (c.as_super().clone(), c.borrow().globals.clone_ref(py))
+    } else if let Ok(c) = e.cast::<PyPeriIsoCompressor>() {
+        (c.as_super().clone(), c.borrow().globals.clone_ref(py))
+    } else {
+        return Ok(false);
+    };
+    let hook = base.borrow().with(py, |s, _| match &s.engine {
+        Engine::PeriTriax(c) => Ok(c.done_hook.clone()),
+        Engine::PeriIso(c) => Ok(c.servo.done_hook.clone()),
+        _ => Ok(String::new()),
+    })?;
+    if !hook.is_empty() {
         let code = py.import("builtins")?.getattr("compile")?.call1((hook.as_str(), "<doneHook>", "exec"))?;
-        let g = slf.borrow().globals.clone_ref(py);
-        py.import("builtins")?.getattr("exec")?.call1((code, g))?;
-        Ok(())
+        py.import("builtins")?.getattr("exec")?.call1((code, globals))?;
+    }
+    Ok(true)
+}
+
+/// The value of a `PeriIsoCompressor` attribute (None: no such attribute).
+pub(crate) fn iso_get_attr(py: Python<'_>, c: &PeriIsoCompressor, dim: usize, name: &str) -> PyResult<Option<Py<PyAny>>> {
+    let o = |x: Py<PyAny>| Ok(Some(x));
+    match name {
+        "stresses" => o(c.stresses.clone().into_py_any(py)?),
+        "state" => o(c.state.into_py_any(py)?),
+        "keepProportions" => o(c.keep_proportions.into_py_any(py)?),
+        "sigma" => o(c.sigma.into_py_any(py)?),
+        "maxStrainRate" => o(c.servo.max_strain_rate[0].into_py_any(py)?),
+        "globalUpdateInt" => o(c.servo.glob_update.into_py_any(py)?),
+        "charLen" | "maxSpan" => o((-1.0f64).into_py_any(py)?),
+        "avgStiffness" => o((c.servo.stiff[..dim].iter().sum::<f64>() / dim as f64).into_py_any(py)?),
+        "dynCell" | "goal" | "stressMask" | "strainRate" | "strain" => Ok(None),
+        _ => get_attr(py, &c.servo, dim, name),
+    }
+}
+
+/// Set a `PeriIsoCompressor` attribute (false: no such settable attribute).
+pub(crate) fn iso_set_attr(c: &mut PeriIsoCompressor, name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    match name {
+        "stresses" => {
+            let s: Vec<f64> = v.extract().map_err(|_| {
+                PyTypeError::new_err(format!("stresses must be a list of numbers [Pa], got {}", super::values::type_name(v)))
+            })?;
+            if s.iter().any(|x| !x.is_finite()) {
+                return Err(PyValueError::new_err(format!("stresses = {s:?} must be finite numbers [Pa] (compression negative)")));
+            }
+            c.stresses = s;
+            c.state = 0;
+        }
+        "state" => c.state = arg_int(v, name, 0, i64::MAX)? as usize,
+        "keepProportions" => c.keep_proportions = arg_bool(v, name)?,
+        "maxStrainRate" => {
+            let x = arg_f64(v, name)?;
+            if !(x.is_finite() && x > 0.0) {
+                return Err(PyValueError::new_err(format!("maxStrainRate = {x} is out of range: must be a finite number > 0 [1/s]")));
+            }
+            c.servo.max_strain_rate = [x; 3];
+        }
+        "globalUpdateInt" => c.servo.glob_update = arg_int(v, name, 1, i64::MAX)? as u64,
+        "charLen" | "maxSpan" => {
+            arg_f64(v, name)?; // accepted: the strain rate is capped by maxStrainRate
+        }
+        "goal" | "stressMask" | "dynCell" => return Ok(false),
+        _ => return set_attr(&mut c.servo, name, v),
+    }
+    Ok(true)
+}
+
+/// `PeriIsoCompressor(stresses=[], keepProportions=True, maxUnbalanced=1e-4, doneHook='',
+/// maxStrainRate=0.5, relStressTol=1e-3, growDamping=0.25, globalUpdateInt=5, z_dim=1)`: YADE's
+/// isotropic compression of the periodic cell through `stresses` (Pa, compression negative), the
+/// next once the current holds within `relStressTol` with the unbalanced force below
+/// `maxUnbalanced`; `doneHook` after the last. Read-only `state`, `sigma` (mean stress),
+/// `currUnbalanced`, `stress`, `avgStiffness`. `charLen`, `maxSpan` are accepted (the rate is
+/// capped by `maxStrainRate`, our attribute).
+#[pyclass(name = "PeriIsoCompressor", module = "sudodem._core", extends = PyEngine)]
+pub struct PyPeriIsoCompressor {
+    globals: Py<PyDict>,
+}
+
+#[pymethods]
+impl PyPeriIsoCompressor {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
+        let e = Engine::PeriIso(Box::default());
+        let globals = caller_globals(py)?;
+        Ok(PyClassInitializer::from(detached(e, kwargs, "PeriIsoCompressor", vec![], &[])?)
+            .add_subclass(Self { globals }))
     }
 }

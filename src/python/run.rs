@@ -118,8 +118,8 @@ fn drive(h: &Arc<SceneHandle>, target: Option<u64>, foreground: bool, progress: 
                 if let Some(e) = eng {
                     if let Ok(r) = e.bind(py).cast::<PyPyRunner>() {
                         r.borrow().call(py)?;
-                    } else if let Ok(c) = e.bind(py).cast::<super::peri_triax::PyPeriTriaxController>() {
-                        super::peri_triax::PyPeriTriaxController::run_hook(c)?;
+                    } else {
+                        super::peri_triax::run_hook(e.bind(py))?;
                     }
                 }
                 Ok(())

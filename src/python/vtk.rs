@@ -52,7 +52,7 @@ pub fn _vtk_write(
 
 /// The outlines of the 2D scene's particles (walls left out): a list of `(id, vertices)` with
 /// `vertices` an `(n, 2)` array, `n = 4·resolution`, counter-clockwise
-/// ([`crate::vtk::plane::outline`]).
+/// ([`crate::vtk::plane::outline`]); wrapped into the cell of a periodic scene.
 #[pyfunction]
 #[pyo3(signature = (resolution = 16))]
 pub fn _outlines2d(py: Python<'_>, resolution: i64) -> PyResult<Vec<(usize, Py<PyArray2<f64>>)>> {
@@ -63,7 +63,8 @@ pub fn _outlines2d(py: Python<'_>, resolution: i64) -> PyResult<Vec<(usize, Py<P
     let mut out = vec![];
     for b in s.bodies.iter().filter(|b| !b.erased) {
         if let Some(poly) = plane::outline(&b.shape, &b.state, n) {
-            let rows: Vec<Vec<f64>> = poly.iter().map(|p| vec![p.x, p.y]).collect();
+            let w = s.wrap_offset(&b.state.pos);
+            let rows: Vec<Vec<f64>> = poly.iter().map(|p| vec![p.x + w.x, p.y + w.y]).collect();
             out.push((b.id, PyArray2::from_vec2(py, &rows)?.unbind()));
         }
     }

@@ -17,7 +17,9 @@
 use crate::bounding_volume::Aabb;
 use crate::contact::support::Placed;
 use crate::error::SimError;
-use crate::math::{Real, Vec3, D3};
+use crate::cell::to3;
+use crate::math::{Linear, Real, Vec3, D3};
+use crate::space::Space;
 use crate::scene::Scene;
 use crate::shape::{Shape3, ShapeGeometry, ShapeSet};
 use std::path::{Path, PathBuf};
@@ -191,7 +193,8 @@ pub fn write_particles(scene: &Scene<D3>, path: impl AsRef<Path>, resolution: us
         let st = &b.state;
         let Some(placed) = Placed::new(&b.shape, &st.pos, &st.ori) else { continue };
         let base = points.len();
-        points.extend(dirs.iter().map(|n| placed.support(n)));
+        let wrap = scene.wrap_offset(&st.pos);
+        points.extend(dirs.iter().map(|n| placed.support(n) + wrap));
         cells.extend(tri.iter().map(|t| vec![base + t[0], base + t[1], base + t[2]]));
         let c = b.shape.color();
         for _ in 0..npb {
@@ -217,30 +220,30 @@ pub fn write_particles(scene: &Scene<D3>, path: impl AsRef<Path>, resolution: us
 }
 
 /// Write every real interaction as a line cell to an XML PolyData file (`path` should end in
-/// `.vtp`). The line joins the two bodies' positions; a wall or facet end is the contact point
-/// instead. Cell data: `id1`, `id2`, `normalForce` (elastic plus viscous, along the normal),
-/// `shearForce` (3), `depth`, `normal` (3, from body 1 to body 2).
-pub fn write_contacts(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), SimError> {
+/// `.vtp`), 3D or 2D (2D in the plane z = 0). The line joins the two bodies' positions; a wall,
+/// facet or finite-wall end is the contact point instead; in a periodic scene the line starts
+/// where body 1 is drawn (wrapped into the cell) and ends at body 2's periodic image. Cell data:
+/// `id1`, `id2`, `normalForce` (elastic plus viscous, along the normal), `shearForce` (3),
+/// `depth`, `normal` (3, from body 1 to body 2).
+pub fn write_contacts<D: Space>(scene: &Scene<D>, path: impl AsRef<Path>) -> Result<(), SimError> {
     let mut points = vec![];
     let (mut id1, mut id2, mut fnorm, mut fs, mut depth, mut normal) = (vec![], vec![], vec![], vec![], vec![], vec![]);
     for i in &scene.interactions.list {
         let Some(c) = i.contact.as_deref() else { continue };
-        let end = |id: u32, shift: Vec3| {
-            let b = &scene.bodies[id as usize];
-            if is_particle(&b.shape) {
-                b.state.pos + shift
-            } else {
-                c.geom.contact_point
-            }
+        let (b1, b2) = (&scene.bodies[i.id1 as usize], &scene.bodies[i.id2 as usize]);
+        let particle = |b: &crate::body::Body<D>| !b.shape.kind().is_boundary();
+        let wrap = scene.wrap_offset(if particle(b1) { &b1.state.pos } else { &b2.state.pos });
+        let end = |b: &crate::body::Body<D>, shift: D::V| {
+            to3(&(if particle(b) { b.state.pos + shift } else { c.geom.contact_point } + wrap))
         };
-        points.push(end(i.id1, Vec3::zeros()));
-        points.push(end(i.id2, scene.image_shift(i)));
+        points.push(end(b1, D::V::zero()));
+        points.push(end(b2, scene.image_shift(i)));
         id1.push(i.id1 as i32);
         id2.push(i.id2 as i32);
         fnorm.push(c.phys.kn * c.geom.depth + c.phys.normal_viscous);
-        fs.push(c.phys.shear_force);
+        fs.push(to3(&c.phys.shear_force));
         depth.push(c.geom.depth);
-        normal.push(c.geom.normal);
+        normal.push(to3(&c.geom.normal));
     }
     let n = id1.len() as u64;
     let cell = vec![
@@ -263,17 +266,24 @@ pub fn write_contacts(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), S
     export(DataSet::inline(piece), path.as_ref())
 }
 
-/// The box of the particles and facets (`None` when there are none).
-fn bodies_box(scene: &Scene<D3>) -> Option<Aabb<D3>> {
-    let mut bx: Option<Aabb<D3>> = None;
-    for b in scene.bodies.iter().filter(|b| !b.erased && !matches!(b.shape, Shape3::Wall(_))) {
+/// The box of the bodies other than infinite walls (`None` when there are none).
+pub(crate) fn bodies_box<D: Space>(scene: &Scene<D>) -> Option<Aabb<D>> {
+    let mut bx: Option<Aabb<D>> = None;
+    for b in scene.bodies.iter().filter(|b| !b.erased && b.shape.as_wall().is_none()) {
         let a = b.shape.aabb(&b.state.pos, &b.state.ori);
-        if !(a.min.iter().chain(a.max.iter()).all(|x| x.is_finite())) {
+        if !(0..D::N).all(|k| a.min.get(k).is_finite() && a.max.get(k).is_finite()) {
             continue;
         }
         bx = Some(match bx {
             None => a,
-            Some(o) => Aabb { min: o.min.inf(&a.min), max: o.max.sup(&a.max) },
+            Some(o) => {
+                let (mut lo, mut hi) = (o.min, o.max);
+                for k in 0..D::N {
+                    lo.set(k, lo.get(k).min(a.min.get(k)));
+                    hi.set(k, hi.get(k).max(a.max.get(k)));
+                }
+                Aabb { min: lo, max: hi }
+            }
         });
     }
     bx
@@ -282,7 +292,9 @@ fn bodies_box(scene: &Scene<D3>) -> Option<Aabb<D3>> {
 /// Write the boundaries to an XML UnstructuredGrid file (`path` should end in `.vtu`): each
 /// facet as a triangle, each infinite wall as a square-cornered quad on its plane covering the
 /// box of the other bodies enlarged by 20 % (a unit square about the wall's position when there
-/// are no other bodies). Cell data: `id`, `shapeKind`, `color`.
+/// are no other bodies); in a periodic scene also the cell's 12 edges as lines (`id` and
+/// `shapeKind` −1), particles and contacts being drawn wrapped into the cell. Cell data: `id`,
+/// `shapeKind`, `color`.
 pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(), SimError> {
     let bx = bodies_box(scene);
     let mut points: Vec<Vec3> = vec![];
@@ -326,6 +338,21 @@ pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(),
         kind.push(b.shape.kind().index() as i32);
         color.push(Vec3::new(c[0], c[1], c[2]));
     }
+    if scene.periodic {
+        // The periodic cell: its 12 edges (id −1, shapeKind −1).
+        let h = scene.cell.h;
+        let corner = |a: usize, b: usize, c: usize| h * Vec3::new(a as Real, b as Real, c as Real);
+        for (p, q) in cell_edges() {
+            let base = points.len();
+            points.push(corner(p[0], p[1], p[2]));
+            points.push(corner(q[0], q[1], q[2]));
+            cells.push(vec![base, base + 1]);
+            types.push(CellType::Line);
+            id.push(-1);
+            kind.push(-1);
+            color.push(Vec3::new(0.5, 0.5, 0.5));
+        }
+    }
     let cell = vec![scalar_i("id", id), scalar_i("shapeKind", kind), vector("color", &color)];
     let mut ds = unstructured(&points, cells, CellType::Triangle, vec![], cell);
     if let DataSet::UnstructuredGrid { pieces, .. } = &mut ds {
@@ -334,6 +361,23 @@ pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(),
         }
     }
     export(ds, path.as_ref())
+}
+
+/// The 12 edges of the unit cube, as pairs of corners (0/1 coordinates).
+fn cell_edges() -> Vec<([usize; 3], [usize; 3])> {
+    let mut e = vec![];
+    for a in 0..3 {
+        let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+        for (u, v) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+            let mut p = [0; 3];
+            p[b] = u;
+            p[c] = v;
+            let mut q = p;
+            q[a] = 1;
+            e.push((p, q));
+        }
+    }
+    e
 }
 
 /// A `.pvd` collection (ParaView opens the series in one click): data sets by time.

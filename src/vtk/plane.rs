@@ -1,10 +1,10 @@
 //! VTK output of 2D scenes, in the plane z = 0: particles as polygons of their outline (`.vtu`),
-//! contacts as lines (`.vtp`), walls and finite walls as line cells (`.vtu`). The data arrays
-//! are those of the 3D files ([`super::write_particles`], [`super::write_contacts`],
-//! [`super::write_boundaries`]) with vectors padded by z = 0; the angular velocity is a scalar.
+//! walls and finite walls as line cells (`.vtu`); contacts by the generic
+//! [`super::write_contacts`]. The data arrays are those of the 3D files
+//! ([`super::write_particles`], [`super::write_boundaries`]) with vectors padded by z = 0; the
+//! angular velocity is a scalar.
 
 use super::{check_resolution, export, scalar_f, scalar_i, unstructured, vector, VtkScene};
-use crate::bounding_volume::Aabb;
 use crate::contact::pcn2d::Placed2;
 use crate::error::SimError;
 use crate::math::{Real, Vec2, Vec3, D2};
@@ -12,7 +12,7 @@ use crate::scene::Scene;
 use crate::shape::{Shape2, ShapeGeometry, ShapeSet};
 use crate::state::State;
 use std::path::Path;
-use vtkio::model::{Attribute, Attributes, CellType, DataSet, PolyDataPiece, VertexNumbers};
+use vtkio::model::CellType;
 
 /// Number of outline vertices of a 2D particle at `resolution`: `4·resolution`.
 pub fn vertices_per_body(resolution: usize) -> usize {
@@ -57,7 +57,8 @@ pub fn write_particles(scene: &Scene<D2>, path: impl AsRef<Path>, resolution: us
         let st = &b.state;
         let Some(poly) = outline(&b.shape, st, n) else { continue };
         let base = points.len();
-        points.extend(poly.iter().map(lift));
+        let wrap = scene.wrap_offset(&st.pos);
+        points.extend(poly.iter().map(|p| lift(&(p + wrap))));
         cells.push((base..base + n).collect());
         let c = b.shape.color();
         for _ in 0..n {
@@ -82,73 +83,13 @@ pub fn write_particles(scene: &Scene<D2>, path: impl AsRef<Path>, resolution: us
     export(unstructured(&points, cells, CellType::Polygon, point, vec![]), path.as_ref())
 }
 
-fn is_particle(s: &Shape2) -> bool {
-    !matches!(s, Shape2::Wall(_) | Shape2::Fwall(_))
-}
-
-/// Write every real 2D interaction as a line cell to an XML PolyData file (`.vtp`), as
-/// [`super::write_contacts`] (a wall or finite-wall end is the contact point).
-pub fn write_contacts(scene: &Scene<D2>, path: impl AsRef<Path>) -> Result<(), SimError> {
-    let mut points = vec![];
-    let (mut id1, mut id2, mut fnorm, mut fs, mut depth, mut normal) = (vec![], vec![], vec![], vec![], vec![], vec![]);
-    for i in &scene.interactions.list {
-        let Some(c) = i.contact.as_deref() else { continue };
-        let end = |id: u32, shift: Vec2| {
-            let b = &scene.bodies[id as usize];
-            lift(&if is_particle(&b.shape) { b.state.pos + shift } else { c.geom.contact_point })
-        };
-        points.push(end(i.id1, Vec2::zeros()));
-        points.push(end(i.id2, scene.image_shift(i)));
-        id1.push(i.id1 as i32);
-        id2.push(i.id2 as i32);
-        fnorm.push(c.phys.kn * c.geom.depth + c.phys.normal_viscous);
-        fs.push(lift(&c.phys.shear_force));
-        depth.push(c.geom.depth);
-        normal.push(lift(&c.geom.normal));
-    }
-    let n = id1.len() as u64;
-    let cell: Vec<Attribute> = vec![
-        scalar_i("id1", id1),
-        scalar_i("id2", id2),
-        scalar_f("normalForce", fnorm),
-        vector("shearForce", &fs),
-        scalar_f("depth", depth),
-        vector("normal", &normal),
-    ];
-    let lines = VertexNumbers::XML { connectivity: (0..2 * n).collect(), offsets: (1..=n).map(|k| 2 * k).collect() };
-    let piece = PolyDataPiece {
-        points: super::flat(&points).into(),
-        verts: None,
-        lines: Some(lines),
-        polys: None,
-        strips: None,
-        data: Attributes { point: vec![], cell },
-    };
-    export(DataSet::inline(piece), path.as_ref())
-}
-
-/// The box of the particles and finite walls (`None` when there are none).
-fn bodies_box(scene: &Scene<D2>) -> Option<Aabb<D2>> {
-    let mut bx: Option<Aabb<D2>> = None;
-    for b in scene.bodies.iter().filter(|b| !b.erased && !matches!(b.shape, Shape2::Wall(_))) {
-        let a = b.shape.aabb(&b.state.pos, &b.state.ori);
-        if !(a.min.iter().chain(a.max.iter()).all(|x| x.is_finite())) {
-            continue;
-        }
-        bx = Some(match bx {
-            None => a,
-            Some(o) => Aabb { min: o.min.inf(&a.min), max: o.max.sup(&a.max) },
-        });
-    }
-    bx
-}
-
 /// Write the 2D boundaries as line cells to an XML UnstructuredGrid (`.vtu`): each finite wall
 /// (`fwall`) between its two vertices, each infinite wall on its line across the box of the other
-/// bodies enlarged by 20 % (a unit length about the wall's position when there are none). Cell
-/// data: `id`, `shapeKind`, `color`.
+/// bodies enlarged by 20 % (a unit length about the wall's position when there are none); in a
+/// periodic scene also the cell's 4 edges (`id`, `shapeKind` −1), particles and contacts being
+/// drawn wrapped into the cell. Cell data: `id`, `shapeKind`, `color`.
 pub fn write_boundaries(scene: &Scene<D2>, path: impl AsRef<Path>) -> Result<(), SimError> {
-    let bx = bodies_box(scene);
+    let bx = super::bodies_box(scene);
     let mut points = vec![];
     let mut cells = vec![];
     let (mut id, mut kind, mut color) = (vec![], vec![], vec![]);
@@ -187,6 +128,20 @@ pub fn write_boundaries(scene: &Scene<D2>, path: impl AsRef<Path>) -> Result<(),
         kind.push(b.shape.kind().index() as i32);
         color.push(Vec3::new(c[0], c[1], c[2]));
     }
+    if scene.periodic {
+        // The periodic cell: its 4 edges (id −1, shapeKind −1).
+        let h = scene.cell.h;
+        let c = |a: Real, b: Real| Vec3::new(h[(0, 0)] * a + h[(0, 1)] * b, h[(1, 0)] * a + h[(1, 1)] * b, 0.0);
+        for (p, q) in [((0.0, 0.0), (1.0, 0.0)), ((1.0, 0.0), (1.0, 1.0)), ((1.0, 1.0), (0.0, 1.0)), ((0.0, 1.0), (0.0, 0.0))] {
+            let base = points.len();
+            points.push(c(p.0, p.1));
+            points.push(c(q.0, q.1));
+            cells.push(vec![base, base + 1]);
+            id.push(-1);
+            kind.push(-1);
+            color.push(Vec3::new(0.5, 0.5, 0.5));
+        }
+    }
     let cell = vec![scalar_i("id", id), scalar_i("shapeKind", kind), vector("color", &color)];
     export(unstructured(&points, cells, CellType::Line, vec![], cell), path.as_ref())
 }
@@ -196,7 +151,7 @@ impl VtkScene for Scene<D2> {
         write_particles(self, path, resolution)
     }
     fn contacts(&self, path: &Path) -> Result<(), SimError> {
-        write_contacts(self, path)
+        super::write_contacts(self, path)
     }
     fn boundaries(&self, path: &Path) -> Result<(), SimError> {
         write_boundaries(self, path)

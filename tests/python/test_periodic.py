@@ -188,3 +188,168 @@ def test_periodic_checkpoint_roundtrip(tmp_path):
     O.run(100, True)
     got = [tuple(b.state.pos) for b in O.bodies] + [tuple(O.cell.hSize[i, j] for j in range(3)) for i in range(3)]
     assert got == want
+
+
+def test_vtk_and_snapshot_of_a_periodic_scene(tmp_path):
+    vtk = pytest.importorskip("vtk")
+    from vtk.util.numpy_support import vtk_to_numpy
+    dim2.O.reset()
+    O2 = dim2.O
+    O2.periodic = True
+    O2.cell.hSize = Matrix2(1.0, 0.3, 0.0, 0.5)       # a sheared cell
+    m = O2.materials.append(dim2.FrictMat(Kn=1e5, Ks=1e5, density=1000))
+    O2.bodies.append(dim2.utils.disk((3.2, -0.7), 0.05, material=m))   # far outside: drawn wrapped
+    O2.bodies.append(dim2.utils.disk((0.5, 0.25), 0.05, material=m))
+    O2.engines = _disk_engines()
+    O2.dt = 1e-5
+    O2.step()
+    files = dim2.vtk.export(str(tmp_path / "p"), resolution=4)
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(files[0])
+    r.Update()
+    pts = vtk_to_numpy(r.GetOutput().GetPoints().GetData())[:, :2]
+    h = np.array([[1.0, 0.3], [0.0, 0.5]])
+    c0 = pts[:16].mean(axis=0)
+    u = np.linalg.solve(h, c0)
+    assert np.all(u >= 0) and np.all(u < 1), u                 # the far disk is drawn in the cell
+    assert list(c0) == pytest.approx(list(O2.cell.wrapPt((3.2, -0.7))), abs=1e-12)
+    r.SetFileName(files[2])
+    r.Update()
+    g = r.GetOutput()
+    ids = vtk_to_numpy(g.GetCellData().GetArray("id"))
+    assert list(ids) == [-1] * 4
+    bp = vtk_to_numpy(g.GetPoints().GetData())[:, :2]
+    assert sorted(map(tuple, np.round(bp, 12))) == sorted(map(tuple, np.round(
+        [[0, 0], [1, 0], [1, 0], [1.3, 0.5], [1.3, 0.5], [0.3, 0.5], [0.3, 0.5], [0, 0]], 12)))
+    pytest.importorskip("matplotlib")
+    assert dim2.snapshot(str(tmp_path / "p.png"), forceChains=True).endswith("p.png")
+    # 3D: the cell's 12 edges
+    O.reset()
+    O.periodic = True
+    O.cell.setBox(1, 2, 3)
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    O.bodies.append(sphere((0.5, 0.5, 0.5), 0.1, material=mat))
+    f = sudodem.vtk.export(str(tmp_path / "q"), recorders=["boundaries"])
+    r.SetFileName(f[0])
+    r.Update()
+    g = r.GetOutput()
+    assert g.GetNumberOfCells() == 12
+    bp = vtk_to_numpy(g.GetPoints().GetData())
+    assert bp.max(axis=0) == pytest.approx([1, 2, 3]) and bp.min(axis=0) == pytest.approx([0, 0, 0])
+
+
+def _peri_spheres(n, phi, seed=1, mu=0.0):
+    rng = np.random.default_rng(seed)
+    radii = rng.uniform(0.8e-3, 1.2e-3, n)
+    side = (np.sum(4 / 3 * np.pi * radii ** 3) / phi) ** (1 / 3)
+    O.reset()
+    O.periodic = True
+    O.cell.setBox(side, side, side)
+    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=math.atan(mu), density=2650))
+    for r in radii:
+        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
+    return radii
+
+
+def test_peritriax_reaches_anisotropic_goals_in_3d_and_calls_its_hook_once():
+    # frictional (μ = 0.5): a frictionless packing cannot carry this deviator (q/p ≈ 0.5), it would flow
+    _peri_spheres(300, 0.45, mu=0.5)
+    calls = []
+    import builtins
+    builtins._peri_hook = lambda: calls.append((O.iter, list(PT.stress), PT.currUnbalanced))
+    PT = sudodem.PeriTriaxController(goal=(-6e4, -8e4, -1e5), stressMask=7, maxStrainRate=(20, 20, 20),
+                                     relStressTol=1e-3, maxUnbalanced=1e-2, doneHook="_peri_hook()")
+    O.engines = [sudodem.ForceResetter(), sudodem.InsertionSortCollider([sudodem.Bo1_Sphere_Aabb()], verletDist=1e-4),
+                 sudodem.InteractionLoop([sudodem.Ig2_Sphere_Sphere_ScGeom()], [sudodem.Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [sudodem.Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 sudodem.NewtonIntegrator(damping=0.3), PT]
+    O.dt = 1.2e-6
+    for _ in range(60):
+        O.run(2000, True)
+        if calls:
+            break
+    assert len(calls) == 1, "the hook ran once when the goals were reached"
+    it, stress, unb = calls[0]
+    for s, g in zip(stress, (-6e4, -8e4, -1e5)):
+        assert s == pytest.approx(g, rel=1e-3)
+    assert unb <= 1e-2
+    # the controller's stress is the Love–Weber stress over the cell volume (branch vectors through
+    # the faces), measured independently by utils.getStress
+    s = utils.getStress(O.cell.volume)
+    assert [s[0, 0], s[1, 1], s[2, 2]] == pytest.approx(list(PT.stress), rel=1e-9)
+    st = PT.stressTensor
+    assert st[0, 1] == pytest.approx(s[0, 1], rel=1e-9, abs=1e-9)
+    assert any(any(i.cellDist) for i in O.interactions if i.isReal)
+    # the strain is ln of the cell's stretch
+    assert list(PT.strain) == pytest.approx([math.log(O.cell.trsf[k, k]) for k in range(3)], abs=1e-9)
+    assert math.isfinite(PT.externalWork)
+
+
+def test_peritriax_bad_input():
+    with pytest.raises(ValueError, match="growDamping"):
+        sudodem.PeriTriaxController(growDamping=1.5)
+    with pytest.raises(ValueError, match="stressMask"):
+        sudodem.PeriTriaxController(stressMask=9)
+    with pytest.raises(ValueError, match="maxStrainRate"):
+        sudodem.PeriTriaxController(maxStrainRate=(-1, 1, 1))
+    with pytest.raises(SyntaxError):
+        sudodem.PeriTriaxController(doneHook="f(")
+    O.reset()
+    O.bodies.append(sphere((0, 0, 0), 0.1))
+    O.engines = [sudodem.ForceResetter(), sudodem.PeriTriaxController(goal=(-1, -1, -1), stressMask=7)]
+    O.dt = 1e-6
+    with pytest.raises(Exception, match="O.periodic = True"):
+        O.run(1, True)
+
+
+def test_peri_iso_compressor_goes_through_its_stresses():
+    _peri_spheres(250, 0.45, mu=0.3)
+    seen = []
+    import builtins
+    builtins._iso_done = lambda: seen.append((O.iter, iso.state, iso.sigma, iso.currUnbalanced,
+                                              utils.getStress(O.cell.volume)))
+    iso = sudodem.PeriIsoCompressor(stresses=[-2e4, -1e5], maxUnbalanced=1e-2, maxStrainRate=20,
+                                    doneHook="_iso_done()", keepProportions=True)
+    O.engines = [sudodem.ForceResetter(), sudodem.InsertionSortCollider([sudodem.Bo1_Sphere_Aabb()], verletDist=1e-4),
+                 sudodem.InteractionLoop([sudodem.Ig2_Sphere_Sphere_ScGeom()], [sudodem.Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [sudodem.Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 iso, sudodem.NewtonIntegrator(damping=0.3)]     # the controller before the integrator
+    O.dt = 1.2e-6
+    states = []
+    h0 = O.cell.hSize
+    for _ in range(60):
+        O.run(1000, True)
+        states.append(iso.state)
+        if seen:
+            break
+    assert seen and len(seen) == 1, "the hook ran once, after the last stress"
+    it, state, sigma, unb, s = seen[0]
+    assert state == 2 and states[0] in (0, 1)      # both goals passed in order
+    assert sigma == pytest.approx(-1e5, rel=1e-3) and unb <= 1e-2
+    # the Love–Weber stress over the cell when the hook ran is the controller's mean stress
+    assert (s[0, 0] + s[1, 1] + s[2, 2]) / 3 == pytest.approx(sigma, rel=1e-9)
+    assert [O.cell.velGrad[k, k] for k in range(3)] == [0.0, 0.0, 0.0]   # the cell stopped
+    # keepProportions: the cell shrank by the same factor along every axis
+    h = O.cell.hSize
+    ratios = [h[k, k] / h0[k, k] for k in range(3)]
+    assert max(ratios) - min(ratios) < 1e-9 and ratios[0] < 1
+    with pytest.raises(ValueError, match="stresses"):
+        sudodem.PeriIsoCompressor(stresses=[float("nan")])
+
+
+def test_stress_defaults_to_the_cell_volume_in_a_periodic_scene():
+    dim2.O.reset()
+    O2 = dim2.O
+    O2.periodic = True
+    O2.cell.setBox((0.4, 0.3))
+    m = O2.materials.append(dim2.FrictMat(Kn=1e5, Ks=1e5, density=1000))
+    O2.bodies.append(dim2.utils.disk((0.05, 0.1), 0.052, material=m))
+    O2.bodies.append(dim2.utils.disk((0.35, 0.1), 0.052, material=m))   # touching through x = 0.4 ≡ 0
+    O2.engines = _disk_engines()
+    O2.dt = 1e-6
+    O2.step()
+    s = dim2.utils.getStress2D(z_dim=0.1)
+    # one contact of force kn·δ along x, branch 0.1 through the face: σxx = −f·l/(A z)
+    f = 1e5 * 0.004
+    assert s[0, 0] == pytest.approx(-f * 0.1 / (0.12 * 0.1), rel=1e-6)
+    assert dim2.utils.getStress2D(z_dim=0.1, area=0.24)[0, 0] == pytest.approx(s[0, 0] / 2, rel=1e-12)

@@ -139,10 +139,8 @@ def test_2d_launcher_maps_sudodem_to_the_2d_package(tmp_path):
         "from sudodem._superellipse_utils import *\n"
         "b = NewSuperellipse(0.75, 0.5, 1.0, O.materials.append(SuperellipseMat()))\n"
         "out['superellipse'] = [type(b.shape).__name__, b.shape.getArea(), b.state.mass]\n"
-        "try:\n"
-        "    PeriTriaxController(dynCell=True, z_dim=0.075, goal=(-1e5, -1e5), stressMask=3)\n"
-        "except NotImplementedError as e:\n"
-        "    out['peri'] = str(e)\n"
+        "pt = PeriTriaxController(dynCell=True, z_dim=0.075, goal=(-1e5, -1e5), stressMask=3)\n"
+        "out['peri'] = [list(pt.goal)[:2], pt.stressMask, pt.z_dim]\n"
         "try:\n"
         "    O.engines = [NewtonIntegrator(gravity=(0, 0, -9.81))]\n"
         "except ValueError as e:\n"
@@ -157,7 +155,7 @@ def test_2d_launcher_maps_sudodem_to_the_2d_package(tmp_path):
     assert out["superellipse"][0] == "Superellipse"
     assert out["superellipse"][1] == pytest.approx(math.pi * 0.75 * 0.5, rel=1e-12)
     assert out["superellipse"][2] == pytest.approx(1000 * math.pi * 0.75 * 0.5, rel=1e-12)
-    assert "PeriTriaxController is not yet available" in out["peri"]
+    assert out["peri"] == [[-1e5, -1e5], 3, 0.075]   # SudoDEM2D's 2D controller
     assert "the 2D scene needs 2" in out["gravity"]
 
 

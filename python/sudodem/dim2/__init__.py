@@ -16,7 +16,7 @@ from .._core import (
     TranslationEngine, RotationEngine, ForceEngine,
     HarmonicMotionEngine, HarmonicRotationEngine, HelixEngine, CombinedKinematicEngine, StepDisplacer,
     TorqueEngine, GravityEngine, CentralGravityEngine, AxialGravityEngine,
-    setNumThreads, PeriTriaxController,
+    setNumThreads, PeriTriaxController, PeriIsoCompressor,
 )
 
 from .._core import Quaternion  # noqa: E402
@@ -67,5 +67,5 @@ __all__ = [
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
     "TorqueEngine", "GravityEngine", "CentralGravityEngine", "AxialGravityEngine",
     "setNumThreads", "Quaternion", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "setContactFriction", "calm", "qt", "NotYetAvailableError",
-    "vtk", "VTKRecorder", "snapshot", "Cell", "PeriTriaxController",
+    "vtk", "VTKRecorder", "snapshot", "Cell", "PeriTriaxController", "PeriIsoCompressor",
 ] + sorted(_MISSING)

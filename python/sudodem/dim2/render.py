@@ -1,6 +1,7 @@
 """A PNG picture of the 2D scene drawn with matplotlib (``sudodem.dim2.snapshot``): particles as
 filled polygons of their outline (the support-map outline the VTK files use), walls as lines
-across the particles' extent, finite walls as segments, optionally the contact force chains."""
+across the particles' extent, finite walls as segments, optionally the contact force chains; in a
+periodic scene the particles wrapped into the cell and the cell's edges."""
 import os as _os
 
 from .. import _core
@@ -39,6 +40,11 @@ def snapshot(fileName="snapshot.png", resolution=16, colors=None, forceChains=Fa
     from . import O, Wall, Fwall
     outlines = _core._outlines2d(int(resolution))
     fwalls, walls = [], []
+    if O.periodic:
+        h = O.cell.hSize
+        a, b = (h[0, 0], h[1, 0]), (h[0, 1], h[1, 1])
+        corners = [(0.0, 0.0), a, (a[0] + b[0], a[1] + b[1]), b]
+        fwalls += [[corners[k], corners[(k + 1) % 4]] for k in range(4)]
     for b in O.bodies:
         if b is None:
             continue
@@ -74,6 +80,11 @@ def snapshot(fileName="snapshot.png", resolution=16, colors=None, forceChains=Fa
             b1, b2 = O.bodies[it.id1], O.bodies[it.id2]
             p1 = it.geom.contactPoint if isinstance(b1.shape, (Wall, Fwall)) else b1.state.pos
             p2 = it.geom.contactPoint if isinstance(b2.shape, (Wall, Fwall)) else b2.state.pos
+            if O.periodic:  # drawn from body 1 wrapped into the cell to body 2's image
+                h, s = O.cell.hSize, it.cellDist
+                w = O.cell.wrapPt(p1)
+                d = [p2[k] + h[k, 0] * s[0] + h[k, 1] * s[1] - p1[k] for k in range(2)]
+                p1, p2 = w, (w[0] + d[0], w[1] + d[1])
             lines.append([(p1[0], p1[1]), (p2[0], p2[1])])
             fn.append(abs(float(it.phys.normalForce.dot(it.geom.normal))))
         if lines:

@@ -86,8 +86,8 @@ def getStress2D(z_dim=1, area=0):
     ``σ = −(1/(A·z_dim)) Σ_c f ⊗ l`` over the contacts, ``f`` the force on the second body and
     ``l`` the branch vector from the first body's centre (the contact point for a wall) to the
     second's; **compression is negative** (as :func:`sudodem.utils.getStress`). ``A`` is ``area``
-    (not in SudoDEM2D, which takes the periodic cell's) or, ``area`` ≤ 0 (default), the area of the
-    box enclosing the disks; ``z_dim`` (> 0) the out-of-plane thickness the disks' masses were
+    (not in SudoDEM2D) or, ``area`` ≤ 0 (default), the periodic cell's area in a periodic scene
+    (as SudoDEM2D), else the area of the box enclosing the disks; ``z_dim`` (> 0) the out-of-plane thickness the disks' masses were
     given with. Returns a ``Matrix2`` (zero without particles)."""
     from ..minieigen import Matrix2
     import math
