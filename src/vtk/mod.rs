@@ -491,7 +491,7 @@ impl Recorder {
 pub trait VtkScene {
     /// Write the particles (see [`write_particles`], [`plane::write_particles`]).
     fn particles(&self, path: &Path, resolution: usize) -> Result<(), SimError>;
-    /// Write the contacts (see [`write_contacts`], [`plane::write_contacts`]).
+    /// Write the contacts (see [`write_contacts`], generic over the dimension).
     fn contacts(&self, path: &Path) -> Result<(), SimError>;
     /// Write the boundaries (see [`write_boundaries`], [`plane::write_boundaries`]).
     fn boundaries(&self, path: &Path) -> Result<(), SimError>;
