@@ -162,11 +162,12 @@ impl Cell {
         self.h * Vec3::new(s[0] as Real, s[1] as Real, s[2] as Real)
     }
 
-    /// The velocity of an image displaced by H·s relative to the original: L·H·s (the images
-    /// move with the cell).
+    /// The velocity of an image displaced by H·s relative to the original: L·H·s with L the
+    /// velocity gradient of the last step (`prev_vel_grad`: the one the cell moved with and the
+    /// stored velocities include; a `velGrad` set since takes effect at the next integration).
     #[inline]
     pub fn shift_velocity(&self, s: &CellShift) -> Vec3 {
-        self.vel_grad * self.shift_vector(s)
+        self.prev_vel_grad * self.shift_vector(s)
     }
 
     /// The per-step map E = exp(L Δt) of the current velocity gradient.

@@ -23,11 +23,15 @@ pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// Version of the format written by this build. Version 2 added the bodies' display flags,
 /// `stop_at_time` and the given (outer) shape of GJK particles (the dimensions users give became
 /// the outer ones); version 3 the interaction loops' narrow-phase tolerances
-/// ([`crate::contact::NarrowPhaseSettings`]) and the capsule shape. Older files cannot be read by
+/// ([`crate::contact::NarrowPhaseSettings`]) and the capsule shape; version 4 the periodic cell
+/// (`Scene::periodic`, `Scene::cell`, `Interaction::cell_dist`, the collider's periodic state, the
+/// periodic controllers) and SudoDEM2D's `FrictMat(Kn, Ks)` (the Hertz–Mindlin state and the 2D
+/// superellipses had already changed the layout of version-3 files without a new number: files of
+/// those builds are refused as version 3 like the older ones). Older files cannot be read by
 /// this build (postcard is not self-describing, so a changed layout is a new version).
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 /// Oldest format version this build reads.
-pub const OLDEST_READABLE_VERSION: u32 = 3;
+pub const OLDEST_READABLE_VERSION: u32 = 4;
 const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]

@@ -318,3 +318,40 @@ fn a_body_larger_than_half_the_cell_is_an_error_naming_it() {
     let e = s.step().unwrap_err().to_string();
     assert!(e.contains(&format!("body #{big}")) && e.contains("axis 0"), "{e}");
 }
+
+/// A velocity gradient set before the first step: the images move with the cell only from the
+/// first integration on (the stored velocities hold no mean field yet), so a pair at rest across
+/// the face gets exactly the contact of the same pair inside the cell; the per-body stresses of
+/// the two pairs agree too (lever arms through the image).
+#[test]
+fn a_new_velocity_gradient_gives_the_boundary_pair_the_interior_forces() {
+    use sudodem::measure::body_stress_tensors;
+    let mut s = periodic3([1.0, 1.0, 1.0]);
+    let m = material3(&mut s);
+    // pair A across the y face, pair B inside: same relative placement (overlap 0.002 along y)
+    let a1 = s.add_sphere(Vec3::new(0.3, 0.97, 0.5), 0.05, m).unwrap().0;
+    let a2 = s.add_sphere(Vec3::new(0.3, 0.068, 0.5), 0.05, m).unwrap().0;
+    let b1 = s.add_sphere(Vec3::new(0.7, 0.47, 0.5), 0.05, m).unwrap().0;
+    let b2 = s.add_sphere(Vec3::new(0.7, 0.568, 0.5), 0.05, m).unwrap().0;
+    s.use_standard_engines(0.0, [0.0; 3]).unwrap();
+    s.cell.set_vel_grad(Mat3::new(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)).unwrap();
+    s.dt = 1e-5;
+    for _ in 0..50 {
+        s.step().unwrap();
+        let fa = s.interactions.get(a1 as u32, a2 as u32).unwrap().contact.as_ref().unwrap().force_on_2();
+        let fb = s.interactions.get(b1 as u32, b2 as u32).unwrap().contact.as_ref().unwrap().force_on_2();
+        assert!((fa - fb).norm() <= 1e-9 * fb.norm(), "step {}: {fa:?} vs {fb:?}", s.iter);
+    }
+    // (the contact point is from the start of the step and the positions from its end: the two
+    // pairs move at different mean-field speeds, so the arms differ by ~Δv·dt along x)
+    let bs = body_stress_tensors(&s);
+    for (p, q) in [(a1, b1), (a2, b2)] {
+        let scale = bs[q].iter().flatten().fold(0.0 as Real, |m, x| m.max(x.abs()));
+        for r in 0..3 {
+            for c in 0..3 {
+                let d = (bs[p][r][c] - bs[q][r][c]).abs();
+                assert!(d <= 1e-3 * scale, "body stress {p} vs {q}: {:?} vs {:?}", bs[p], bs[q]);
+            }
+        }
+    }
+}

@@ -106,10 +106,11 @@ where
         let Some(c) = i.contact.as_deref() else { continue };
         let f = c.force_on_2();
         let cp = c.geom.contact_point;
-        for (id, fb) in [(i.id1 as usize, -f), (i.id2 as usize, f)] {
+        // Body 2 is seen through its periodic image (at pos₂ + H·s) in a periodic scene.
+        for (id, fb, shift) in [(i.id1 as usize, -f, D::V::zero()), (i.id2 as usize, f, scene.image_shift(i))] {
             let b = &scene.bodies[id];
             if is_particle(b) {
-                add_outer::<D>(&mut s[id], &fb, &(cp - b.state.pos), 1.0);
+                add_outer::<D>(&mut s[id], &fb, &(cp - b.state.pos - shift), 1.0);
             }
         }
     }
