@@ -58,11 +58,6 @@ impl NewtonIntegrator {
         let bad = AtomicUsize::new(usize::MAX);
         // Energy tracking: the velocities before the update, to account for what the local
         // damping of Eq. (2a) dissipates (its force times the displacement of this step).
-        let before: Vec<(D::V, D::A)> = if scene.energy.enabled && !quiet {
-            scene.bodies.iter().map(|b| (b.state.vel, b.state.ang_vel)).collect()
-        } else {
-            vec![]
-        };
         // Periodic cell: (E = exp(L dt), L, the L the stored velocities include), when the
         // bodies follow the cell.
         let homo = scene.cell.as_deref_mut().and_then(|c| {
@@ -71,6 +66,16 @@ impl NewtonIntegrator {
         });
         let homo = homo.as_ref();
         let mean = |x: &D::V, l: &Mat3| -> D::V { from3(&(l * to3(x))) };
+        // (with a deforming periodic cell: the fluctuations, which the damping acts on)
+        let before: Vec<(D::V, D::A)> = if scene.energy.enabled && !quiet {
+            let fluct = |b: &crate::body::Body<D>| match homo {
+                Some((_, _, lprev)) => b.state.vel - mean(&b.state.pos, lprev),
+                None => b.state.vel,
+            };
+            scene.bodies.iter().map(|b| (fluct(b), b.state.ang_vel)).collect()
+        } else {
+            vec![]
+        };
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
@@ -158,15 +163,19 @@ impl NewtonIntegrator {
                     continue;
                 }
                 let (f, t) = scene.forces.fb[body.id];
+                let v1 = match homo {
+                    Some((_, l, _)) => st.vel - mean(&st.pos, l),
+                    None => st.vel,
+                };
                 for k in 0..D::N {
                     if st.blocked_trans(k) {
                         continue;
                     }
                     let a = f.get(k) / st.mass + g.get(k);
                     let d = alpha * a * sign0(a * v0.get(k));
-                    // The work of the damping force at the mean velocity of the step (what the
-                    // change of the kinetic energy between half steps sees).
-                    e += st.mass * d * 0.5 * (st.vel.get(k) + v0.get(k)) * dt;
+                    // The work of the damping force at the mean (fluctuating) velocity of the
+                    // step (what the change of the kinetic energy between half steps sees).
+                    e += st.mass * d * 0.5 * (v1.get(k) + v0.get(k)) * dt;
                 }
                 for k in 0..<D::A as Linear>::LEN {
                     if st.blocked_rot(k) {
