@@ -114,7 +114,9 @@ fn an_isolated_periodic_gas_conserves_momentum() {
         across += s.interactions.list.iter().filter(|i| i.is_real() && i.cell_dist != [0; 3]).count();
     }
     let dp = (p(&s) - p0).norm();
-    eprintln!("periodic gas: |Δp| = {dp:.3e} of Σ m|v| = {scale:.3e}; {collisions} contact-samples, {across} across faces");
+    eprintln!(
+        "periodic gas: |Δp| = {dp:.3e} of Σ m|v| = {scale:.3e}; {collisions} contact-samples, {across} across faces"
+    );
     assert!(collisions > 50 && across > 5, "the gas collided, also through the faces");
     assert!(dp < 1e-13 * scale, "momentum drift {dp}");
 }
@@ -183,7 +185,10 @@ fn a_pair_across_the_boundary_equals_the_pair_inside_for_every_3d_kind() {
         (
             "GJK particles",
             Box::new(|| {
-                Shape3::from(GjkParticle::new(GjkKernel::Cuboid(Cuboid::new(Vec3::new(0.04, 0.035, 0.03)).unwrap()), 0.005).unwrap())
+                Shape3::from(
+                    GjkParticle::new(GjkKernel::Cuboid(Cuboid::new(Vec3::new(0.04, 0.035, 0.03)).unwrap()), 0.005)
+                        .unwrap(),
+                )
             }),
         ),
     ];
@@ -279,7 +284,9 @@ fn fingerprint<Dm: Space>(s: &Scene<Dm>) -> Vec<u64> {
     let mut v: Vec<u64> = s
         .bodies
         .iter()
-        .flat_map(|b| (0..Dm::N).map(|k| b.state.pos.get(k).to_bits()).chain((0..Dm::N).map(|k| b.state.vel.get(k).to_bits())))
+        .flat_map(|b| {
+            (0..Dm::N).map(|k| b.state.pos.get(k).to_bits()).chain((0..Dm::N).map(|k| b.state.vel.get(k).to_bits()))
+        })
         .collect();
     v.extend(s.cell.h.iter().map(|x| x.to_bits()));
     v

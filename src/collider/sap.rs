@@ -352,8 +352,7 @@ impl InsertionSortCollider {
         self.num_reinit += 1;
         self.num_updates += 1;
         let nb = bodies.len();
-        let mut st =
-            SapState { bodies_version: version, nbodies: nb, periodic: cell.is_some(), ..Default::default() };
+        let mut st = SapState { bodies_version: version, nbodies: nb, periodic: cell.is_some(), ..Default::default() };
         st.lo = vec![0.0; nb * n];
         st.hi = vec![0.0; nb * n];
         st.in_sap = vec![false; nb];

@@ -3,9 +3,9 @@
 
 use super::StepContext;
 use crate::body::Body;
+use crate::cell::from3;
 use crate::contact::support::Pose;
 use crate::contact::{Algorithm, ContactStats, NarrowPhase, NarrowPhaseSettings, PairQuery, StatsSink};
-use crate::cell::from3;
 use crate::error::SimError;
 use crate::forces::ContactForce;
 use crate::interaction::{Contact, ContactGeom, ContactKinematics, Interaction};

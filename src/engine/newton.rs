@@ -207,8 +207,8 @@ impl NewtonIntegrator {
                     _ => (c, D::V::zero()),
                 };
                 let va = (vel_at(a, &c, &before[a].0, &before[a].1) + vel_at(a, &c, &sa.vel, &sa.ang_vel)) * 0.5;
-                let vb = (vel_at(b, &cb, &before[b].0, &before[b].1) + vel_at(b, &cb, &sb.vel, &sb.ang_vel)) * 0.5
-                    + vimg;
+                let vb =
+                    (vel_at(b, &cb, &before[b].0, &before[b].1) + vel_at(b, &cb, &sb.vel, &sb.ang_vel)) * 0.5 + vimg;
                 ev -= f.dot(&(vb - va)) * dt;
             }
             scene.energy.viscous += ev;

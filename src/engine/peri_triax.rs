@@ -159,7 +159,12 @@ pub struct PeriIsoCompressor {
 
 impl Default for PeriIsoCompressor {
     fn default() -> Self {
-        let servo = PeriTriaxController { stress_mask: 7, rel_stress_tol: 1e-3, max_strain_rate: [0.5; 3], ..Default::default() };
+        let servo = PeriTriaxController {
+            stress_mask: 7,
+            rel_stress_tol: 1e-3,
+            max_strain_rate: [0.5; 3],
+            ..Default::default()
+        };
         PeriIsoCompressor { stresses: vec![], state: 0, keep_proportions: true, sigma: 0.0, servo }
     }
 }

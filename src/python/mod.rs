@@ -1,8 +1,8 @@
 //! PyO3 bindings (cargo feature `python`): the extension module `sudodem._core`.
 
 pub mod body;
-pub mod cell;
 mod capsule;
+pub mod cell;
 pub mod compression;
 pub mod constructors;
 pub mod containers;

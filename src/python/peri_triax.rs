@@ -74,7 +74,10 @@ pub(crate) fn set_attr(c: &mut PeriTriaxController, name: &str, v: &Bound<'_, Py
         "globUpdate" => c.glob_update = arg_int(v, name, 1, i64::MAX)? as u64,
         "doneHook" => {
             let s: String = v.extract().map_err(|_| {
-                PyTypeError::new_err(format!("doneHook must be a string (Python code), got {}", super::values::type_name(v)))
+                PyTypeError::new_err(format!(
+                    "doneHook must be a string (Python code), got {}",
+                    super::values::type_name(v)
+                ))
             })?;
             v.py().import("builtins")?.getattr("compile")?.call1((s.as_str(), "<doneHook>", "exec"))?;
             c.done_hook = s;
@@ -140,7 +143,12 @@ pub fn run_hook(e: &Bound<'_, PyAny>) -> PyResult<bool> {
 }
 
 /// The value of a `PeriIsoCompressor` attribute (None: no such attribute).
-pub(crate) fn iso_get_attr(py: Python<'_>, c: &PeriIsoCompressor, dim: usize, name: &str) -> PyResult<Option<Py<PyAny>>> {
+pub(crate) fn iso_get_attr(
+    py: Python<'_>,
+    c: &PeriIsoCompressor,
+    dim: usize,
+    name: &str,
+) -> PyResult<Option<Py<PyAny>>> {
     let o = |x: Py<PyAny>| Ok(Some(x));
     match name {
         "stresses" => o(c.stresses.clone().into_py_any(py)?),
@@ -161,10 +169,15 @@ pub(crate) fn iso_set_attr(c: &mut PeriIsoCompressor, name: &str, v: &Bound<'_, 
     match name {
         "stresses" => {
             let s: Vec<f64> = v.extract().map_err(|_| {
-                PyTypeError::new_err(format!("stresses must be a list of numbers [Pa], got {}", super::values::type_name(v)))
+                PyTypeError::new_err(format!(
+                    "stresses must be a list of numbers [Pa], got {}",
+                    super::values::type_name(v)
+                ))
             })?;
             if s.iter().any(|x| !x.is_finite()) {
-                return Err(PyValueError::new_err(format!("stresses = {s:?} must be finite numbers [Pa] (compression negative)")));
+                return Err(PyValueError::new_err(format!(
+                    "stresses = {s:?} must be finite numbers [Pa] (compression negative)"
+                )));
             }
             c.stresses = s;
             c.state = 0;
@@ -174,7 +187,9 @@ pub(crate) fn iso_set_attr(c: &mut PeriIsoCompressor, name: &str, v: &Bound<'_, 
         "maxStrainRate" => {
             let x = arg_f64(v, name)?;
             if !(x.is_finite() && x > 0.0) {
-                return Err(PyValueError::new_err(format!("maxStrainRate = {x} is out of range: must be a finite number > 0 [1/s]")));
+                return Err(PyValueError::new_err(format!(
+                    "maxStrainRate = {x} is out of range: must be a finite number > 0 [1/s]"
+                )));
             }
             c.servo.max_strain_rate = [x; 3];
         }

@@ -15,13 +15,13 @@
 //! `UInt64` size header); the `.pvd` collection is plain XML written here.
 
 use crate::bounding_volume::Aabb;
+use crate::cell::to3;
 use crate::contact::support::Placed;
 use crate::error::SimError;
-use crate::cell::to3;
 use crate::math::{Linear, Real, Vec3, D3};
-use crate::space::Space;
 use crate::scene::Scene;
 use crate::shape::{Shape3, ShapeGeometry, ShapeSet};
+use crate::space::Space;
 use std::path::{Path, PathBuf};
 use vtkio::model::{
     Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, PolyDataPiece, UnstructuredGridPiece, Version,

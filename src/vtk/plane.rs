@@ -132,7 +132,9 @@ pub fn write_boundaries(scene: &Scene<D2>, path: impl AsRef<Path>) -> Result<(),
         // The periodic cell: its 4 edges (id −1, shapeKind −1).
         let h = scene.cell.h;
         let c = |a: Real, b: Real| Vec3::new(h[(0, 0)] * a + h[(0, 1)] * b, h[(1, 0)] * a + h[(1, 1)] * b, 0.0);
-        for (p, q) in [((0.0, 0.0), (1.0, 0.0)), ((1.0, 0.0), (1.0, 1.0)), ((1.0, 1.0), (0.0, 1.0)), ((0.0, 1.0), (0.0, 0.0))] {
+        for (p, q) in
+            [((0.0, 0.0), (1.0, 0.0)), ((1.0, 0.0), (1.0, 1.0)), ((1.0, 1.0), (0.0, 1.0)), ((0.0, 1.0), (0.0, 0.0))]
+        {
             let base = points.len();
             points.push(c(p.0, p.1));
             points.push(c(q.0, q.1));
