@@ -14,7 +14,8 @@ use crate::error::SimError;
 use crate::math::Real;
 use rustc_hash::FxHashMap;
 
-/// Per finite body its wrap counts, and the overlapping pairs `(a, b, shift of b)`.
+/// The wrap counts of the bodies (indexed by id; zero for the bodies not in `finite`), and the
+/// overlapping pairs `(a, b, shift of b)`.
 pub type ImagePairs = (Vec<[i32; 3]>, Vec<(u32, u32, CellShift)>);
 
 /// A body's wrapped box in reduced coordinates.
@@ -25,7 +26,7 @@ struct RBox {
     hi: [Real; 3],
 }
 
-/// The wrap counts `w` (integer part of the reduced centre) of each body of `finite`, and every
+/// The wrap counts `w` (integer part of the reduced centre) of the bodies of `finite` (by id), and every
 /// pair `(a, b, s)` (a < b) whose boxes overlap through the image shift `s` of b. `lo`, `hi` are
 /// the world boxes (`dim` values per body, indexed by body id); `accept(a, b)` filters the pairs
 /// (masks, dynamic). Pairs come sorted by `(a, b)`.
@@ -42,8 +43,9 @@ pub fn image_pairs(
         .try_inverse()
         .ok_or_else(|| SimError::Invalid("the periodic cell is degenerate (hSize has no inverse)".into()))?;
     let mut boxes: Vec<RBox> = Vec::with_capacity(finite.len() + finite.len() / 4);
-    let mut wraps = vec![[0i32; 3]; finite.len()];
-    for (slot, &b) in finite.iter().enumerate() {
+    let nb = finite.iter().map(|&b| b as usize + 1).max().unwrap_or(0);
+    let mut wraps = vec![[0i32; 3]; nb];
+    for &b in finite {
         let bi = b as usize;
         let mut c = [0.0; 3];
         let mut e = [0.0; 3];
@@ -90,7 +92,7 @@ pub fn image_pairs(
                 nopt[k] = 2;
             }
         }
-        wraps[slot] = w;
+        wraps[bi] = w;
         for i0 in 0..nopt[0] {
             for i1 in 0..nopt[1] {
                 for i2 in 0..nopt[2] {
@@ -106,7 +108,6 @@ pub fn image_pairs(
             }
         }
     }
-    let slot_of: FxHashMap<u32, usize> = finite.iter().enumerate().map(|(s, &b)| (b, s)).collect();
     boxes.sort_by(|a, b| a.lo[0].total_cmp(&b.lo[0]).then(a.body.cmp(&b.body)));
     let mut found: FxHashMap<(u32, u32), CellShift> = FxHashMap::default();
     let mut active: Vec<usize> = Vec::new();
@@ -118,7 +119,7 @@ pub fn image_pairs(
                 continue;
             }
             let (a, b) = if o.body < bx.body { (o, bx) } else { (bx, o) };
-            let (wa, wb) = (wraps[slot_of[&a.body]], wraps[slot_of[&b.body]]);
+            let (wa, wb) = (wraps[a.body as usize], wraps[b.body as usize]);
             let mut s: CellShift = [0; 3];
             for k in 0..n {
                 let v = wa[k] as i64 - wb[k] as i64 + b.offset[k] as i64 - a.offset[k] as i64;

@@ -258,10 +258,7 @@ impl InsertionSortCollider {
         let (wraps, pairs) = periodic::image_pairs(&st.finite, &st.lo, &st.hi, cell, |a, b| {
             may_collide(&bodies[a as usize], &bodies[b as usize])
         })?;
-        st.wraps = vec![[0; 3]; nb];
-        for (slot, &b) in st.finite.iter().enumerate() {
-            st.wraps[b as usize] = wraps[slot];
-        }
+        st.wraps = wraps;
         st.h_ref = Some(cell.h);
         let want: rustc_hash::FxHashSet<(u32, u32)> = pairs.iter().map(|p| (p.0, p.1)).collect();
         let stale: Vec<(u32, u32)> = inter

@@ -289,6 +289,31 @@ pub(crate) fn bodies_box<D: Space>(scene: &Scene<D>) -> Option<Aabb<D>> {
     bx
 }
 
+/// The extent over which an infinite wall at `pos` is drawn: the bodies' box `bx` enlarged by 20 %
+/// (each half-width at least 1e-3 of the largest), or a unit box about `pos` without bodies.
+pub(crate) fn wall_span<D: Space>(bx: &Option<Aabb<D>>, pos: &D::V) -> (D::V, D::V) {
+    let (mut lo, mut hi) = (D::V::zero(), D::V::zero());
+    match bx {
+        Some(a) => {
+            let h: Vec<Real> = (0..D::N).map(|k| 0.6 * (a.max.get(k) - a.min.get(k))).collect();
+            let hmax = h.iter().fold(0.0 as Real, |m, x| m.max(*x));
+            for (k, hk) in h.iter().enumerate() {
+                let c = 0.5 * (a.min.get(k) + a.max.get(k));
+                let hk = hk.max(1e-3 * hmax).max(1e-12);
+                lo.set(k, c - hk);
+                hi.set(k, c + hk);
+            }
+        }
+        None => {
+            for k in 0..D::N {
+                lo.set(k, pos.get(k) - 0.5);
+                hi.set(k, pos.get(k) + 0.5);
+            }
+        }
+    }
+    (lo, hi)
+}
+
 /// Write the boundaries to an XML UnstructuredGrid file (`path` should end in `.vtu`): each
 /// facet as a triangle, each infinite wall as a square-cornered quad on its plane covering the
 /// box of the other bodies enlarged by 20 % (a unit square about the wall's position when there
@@ -311,15 +336,7 @@ pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(),
                 types.push(CellType::Triangle);
             }
             Shape3::Wall(w) => {
-                let (lo, hi) = match &bx {
-                    Some(a) => {
-                        let c = (a.min + a.max) * 0.5;
-                        let h = (a.max - a.min) * 0.6;
-                        let h = h.map(|x| x.max(1e-3 * h.max()).max(1e-12));
-                        (c - h, c + h)
-                    }
-                    None => (b.state.pos - Vec3::repeat(0.5), b.state.pos + Vec3::repeat(0.5)),
-                };
+                let (lo, hi) = wall_span(&bx, &b.state.pos);
                 let (u, v) = ((w.axis + 1) % 3, (w.axis + 2) % 3);
                 for (su, sv) in [(false, false), (true, false), (true, true), (false, true)] {
                     let mut p = Vec3::zeros();

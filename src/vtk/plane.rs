@@ -100,15 +100,7 @@ pub fn write_boundaries(scene: &Scene<D2>, path: impl AsRef<Path>) -> Result<(),
                 (p, q)
             }
             Shape2::Wall(w) => {
-                let (lo, hi) = match &bx {
-                    Some(a) => {
-                        let c = (a.min + a.max) * 0.5;
-                        let h = (a.max - a.min) * 0.6;
-                        let h = h.map(|x| x.max(1e-3 * h.max()).max(1e-12));
-                        (c - h, c + h)
-                    }
-                    None => (b.state.pos - Vec2::repeat(0.5), b.state.pos + Vec2::repeat(0.5)),
-                };
+                let (lo, hi) = super::wall_span(&bx, &b.state.pos);
                 let u = 1 - w.axis;
                 let (mut p, mut q) = (Vec2::zeros(), Vec2::zeros());
                 p[w.axis] = b.state.pos[w.axis];
