@@ -388,6 +388,7 @@ impl<D: Space> Scene<D> {
                     Engine::Compression(c) => c.run(&mut self.step_context(gravity)),
                     Engine::PeriTriax(c) => c.run(&mut self.step_context(gravity)),
                     Engine::PeriIso(c) => c.run(&mut self.step_context(gravity)),
+                    Engine::Peri3d(c) => c.run(&mut self.step_context(gravity)),
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {
@@ -412,6 +413,9 @@ impl<D: Space> Scene<D> {
                 }
                 slot.exec_time += te.elapsed().as_nanos() as u64;
                 slot.exec_count += 1;
+                if std::mem::take(&mut self.requests.kill_engine) {
+                    slot.dead = true;
+                }
                 if std::mem::take(&mut self.requests.hook) {
                     // The engine asked for its hook (it has run: the step resumes after it).
                     return Ok(Yield::External(k));

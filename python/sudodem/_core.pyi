@@ -227,6 +227,13 @@ class PeriIsoCompressor(Engine):
     doneHook: str; maxStrainRate: float; relStressTol: float; growDamping: float; globalUpdateInt: int
     currUnbalanced: float; avgStiffness: float; charLen: float; maxSpan: float; z_dim: float
     def __init__(self, **kwargs: Any) -> None: ...
+class Peri3dController(Engine):
+    goal: Any; stressMask: int; nSteps: int; mod: float; maxStrainRate: float; maxStrain: float
+    youngEstimation: float; poissonEstimation: float; doneHook: str
+    xxPath: Any; yyPath: Any; zzPath: Any; yzPath: Any; zxPath: Any; xyPath: Any; progress: float
+    stress: Any; strain: Any; strainRate: Any; stressRate: Any; stressIdeal: Any
+    stressGoal: Any; strainGoal: Any; ps: Any; pe: Any; lenPs: int; lenPe: int; pathSizes: Any; pathsCounter: Any
+    def __init__(self, **kwargs: Any) -> None: ...
 def _cell_get(dim: int) -> dict: ...
 def _cell_set(dim: int, name: str, value: Sequence[float]) -> None: ...
 class CompressionEngine(Engine):

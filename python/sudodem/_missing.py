@@ -13,8 +13,6 @@ FEATURES = {
     "Expander": "laboratory box tests (particle expansion)",
     "Disp2DPropLoadEngine": "laboratory box tests",
     "ServoPIDController": "kinematic engines",
-    # periodic cells
-    "Peri3dController": "periodic cells",
     # contact laws
     # membranes
     "FEMdriver": "flexible FE membranes",
@@ -75,7 +73,7 @@ def placeholder(name, feature=None):
 DIM2_ONLY = {n for n, f in FEATURES.items() if f in ("2D superellipses", "finite 2D walls")}
 #: Names that only SudoDEM3D has (the 2D namespace leaves them out).
 DIM3_ONLY = {n for n, f in FEATURES.items() if "membrane" in f or "Hertz" in f or "box tests" in f
-             or n in ("Peri3dController", "PeriIsoCompressor")}
+             or n in ("PeriIsoCompressor",)}
 
 
 def placeholders(dim):

@@ -5,6 +5,7 @@ mod custom;
 mod interaction_loop;
 mod kinematic;
 mod newton;
+pub mod peri3d;
 mod peri_triax;
 mod periodic;
 
@@ -14,6 +15,7 @@ pub use custom::CustomEngine;
 pub use interaction_loop::InteractionLoop;
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
+pub use peri3d::Peri3dController;
 pub use peri_triax::{cell_stress, PeriIsoCompressor, PeriTriaxController};
 pub use periodic::PeriodicSchedule;
 
@@ -66,6 +68,8 @@ pub struct StepRequests {
     pub hook: bool,
     /// Return from [`crate::scene::Scene::advance`] at the end of this step.
     pub yield_after_step: bool,
+    /// The engine that just ran is done for good: it is set dead (YADE's `dead = True`).
+    pub kill_engine: bool,
 }
 
 /// One engine of the scene's loop.
@@ -98,6 +102,8 @@ pub enum Engine {
     PeriTriax(Box<PeriTriaxController>),
     /// `PeriIsoCompressor`: isotropic compression of the periodic cell through a list of stresses.
     PeriIso(Box<PeriIsoCompressor>),
+    /// `Peri3dController`: the six stress/strain components of a 3D periodic cell along paths.
+    Peri3d(Box<Peri3dController>),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -133,6 +139,7 @@ impl EngineSlot {
             Engine::Compression(_) => "CompressionEngine",
             Engine::PeriTriax(_) => "PeriTriaxController",
             Engine::PeriIso(_) => "PeriIsoCompressor",
+            Engine::Peri3d(_) => "Peri3dController",
         }
     }
 }

@@ -16,6 +16,7 @@ pub mod material;
 pub mod measure;
 pub mod omega;
 pub mod omega_compat;
+pub mod peri3d;
 pub mod peri_triax;
 pub mod run;
 pub mod superellipse;
@@ -138,6 +139,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<compression::PyCompressionEngine>()?;
     m.add_class::<peri_triax::PyPeriTriaxController>()?;
     m.add_class::<peri_triax::PyPeriIsoCompressor>()?;
+    m.add_class::<peri3d::PyPeri3dController>()?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;

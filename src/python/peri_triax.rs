@@ -127,12 +127,15 @@ pub fn run_hook(e: &Bound<'_, PyAny>) -> PyResult<bool> {
         (c.as_super().clone(), c.borrow().globals.clone_ref(py))
     } else if let Ok(c) = e.cast::<PyPeriIsoCompressor>() {
         (c.as_super().clone(), c.borrow().globals.clone_ref(py))
+    } else if let Ok(c) = e.cast::<super::peri3d::PyPeri3dController>() {
+        (c.as_super().clone(), c.borrow().globals.clone_ref(py))
     } else {
         return Ok(false);
     };
     let hook = base.borrow().with(py, |s, _| match &s.engine {
         Engine::PeriTriax(c) => Ok(c.done_hook.clone()),
         Engine::PeriIso(c) => Ok(c.servo.done_hook.clone()),
+        Engine::Peri3d(c) => Ok(c.done_hook.clone()),
         _ => Ok(String::new()),
     })?;
     if !hook.is_empty() {
