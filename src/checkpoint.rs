@@ -27,11 +27,12 @@ pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// (`Scene::periodic`, `Scene::cell`, `Interaction::cell_dist`, the collider's periodic state, the
 /// periodic controllers) and SudoDEM2D's `FrictMat(Kn, Ks)` (the Hertz–Mindlin state and the 2D
 /// superellipses had already changed the layout of version-3 files without a new number: files of
-/// those builds are refused as version 3 like the older ones). Older files cannot be read by
+/// those builds are refused as version 3 like the older ones); version 5 `Peri3dController` and
+/// the energy `velGradWork`. Older files cannot be read by
 /// this build (postcard is not self-describing, so a changed layout is a new version).
-pub const FORMAT_VERSION: u32 = 4;
+pub const FORMAT_VERSION: u32 = 5;
 /// Oldest format version this build reads.
-pub const OLDEST_READABLE_VERSION: u32 = 4;
+pub const OLDEST_READABLE_VERSION: u32 = 5;
 const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]

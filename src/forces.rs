@@ -51,6 +51,9 @@ pub struct EnergyTracker {
     pub viscous: Real,
     /// Energy dissipated by the local damping of the integrator (`nonviscDamp`).
     pub local_damping: Real,
+    /// Minus the work the deforming periodic cell did on the packing (`velGradWork`, YADE's
+    /// name and sign: the total of the energies stays constant).
+    pub vel_grad_work: Real,
 }
 
 impl<D: Space> Default for Forces<D> {

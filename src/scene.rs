@@ -454,12 +454,13 @@ impl<D: Space> Scene<D> {
         }
     }
 
-    /// Kinetic energy Σ ½mv² + ½ω·Iω of the dynamic bodies.
+    /// Kinetic energy Σ ½mv² + ½ω·Iω of the dynamic bodies (in a deforming periodic cell, of the
+    /// velocity fluctuations: [`Self::fluctuation_velocity`], as YADE).
     pub fn kinetic_energy(&self) -> Real {
         self.bodies
             .iter()
             .filter(|b| b.dynamic)
-            .map(|b| 0.5 * b.state.mass * b.state.vel.norm2() + b.state.rot_kinetic_energy())
+            .map(|b| 0.5 * b.state.mass * self.fluctuation_velocity(b).norm2() + b.state.rot_kinetic_energy())
             .sum()
     }
 
@@ -493,13 +494,15 @@ impl<D: Space> Scene<D> {
     /// bodies (`kinTrans`, `kinRot`), gravitational potential `−Σ m g·x` with the gravity of the
     /// first integrator (`gravPotential`), elastic energy stored in the contact springs
     /// `½ kn δ² + ½ |Fs|²/ks`, `(2/5) kn δ² + ½ |Fs|²/ks` for a Hertzian contact (`elastPotential`), and the dissipations accumulated since
-    /// tracking started ([`EnergyTracker`]: `plastDissip`, `viscDamp`, `nonviscDamp`). With every
-    /// dissipation tracked their sum stays constant (up to the time integration's error).
+    /// tracking started ([`EnergyTracker`]: `plastDissip`, `viscDamp`, `nonviscDamp`); in a
+    /// periodic scene `velGradWork`, minus the work of the cell's deformation, and the kinetic
+    /// energy of the fluctuations. With every dissipation tracked their sum stays constant (up
+    /// to the time integration's error).
     pub fn energies(&self) -> Vec<(&'static str, Real)> {
         let g = self.gravity().unwrap_or(D::V::zero());
         let (mut kt, mut kr, mut ep) = (0.0, 0.0, 0.0);
         for b in self.bodies.iter().filter(|b| b.dynamic) {
-            kt += 0.5 * b.state.mass * b.state.vel.norm2();
+            kt += 0.5 * b.state.mass * self.fluctuation_velocity(b).norm2();
             kr += b.state.rot_kinetic_energy();
             ep -= b.state.mass * g.dot(&b.state.pos);
         }
@@ -509,7 +512,7 @@ impl<D: Space> Scene<D> {
                 el += ph.elastic_energy(gm.depth);
             }
         }
-        vec![
+        let mut e = vec![
             ("kinTrans", kt),
             ("kinRot", kr),
             ("gravPotential", ep),
@@ -517,7 +520,22 @@ impl<D: Space> Scene<D> {
             ("plastDissip", self.energy.friction),
             ("viscDamp", self.energy.viscous),
             ("nonviscDamp", self.energy.local_damping),
-        ]
+        ];
+        if self.periodic {
+            e.push(("velGradWork", self.energy.vel_grad_work));
+        }
+        e
+    }
+
+    /// A body's velocity less the mean field of a deforming periodic cell (`homoDeform` > 0:
+    /// v − L·x with the velocity gradient the stored velocities include), its velocity otherwise.
+    pub fn fluctuation_velocity(&self, b: &Body<D>) -> D::V {
+        if self.periodic && self.cell.homo_deform > 0 {
+            let l = &self.cell.prev_vel_grad;
+            b.state.vel - crate::cell::from3::<D::V>(&(l * crate::cell::to3(&b.state.pos)))
+        } else {
+            b.state.vel
+        }
     }
 
     /// Unbalanced force: mean resultant force on dynamic bodies (contacts + applied + gravity

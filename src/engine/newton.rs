@@ -149,6 +149,11 @@ impl NewtonIntegrator {
             )));
         }
         self.max_velocity_sq = vmax2;
+        if scene.energy.enabled && !quiet {
+            if let Some(c) = scene.cell.as_deref() {
+                scene.energy.vel_grad_work -= cell_work(scene.bodies, scene.interactions, c, homo.is_some()) * dt;
+            }
+        }
         if let (Some(c), Some((e, _, _))) = (scene.cell.as_deref_mut(), homo) {
             c.integrate(e);
         } else if let Some(c) = scene.cell.as_deref_mut() {
@@ -215,4 +220,37 @@ impl NewtonIntegrator {
         }
         Ok(())
     }
+}
+
+/// The power the deforming periodic cell puts into the packing: the contact forces on body 2
+/// times the relative velocity the cell imposes on their contact, −Σ_c f₂·(L l) = V σ:L with the
+/// bodies following the cell (`homo`: l the branch vector to body 2's image), only the images'
+/// −Σ_c f₂·(L H s) without (`homoDeform` = 0). Zero for a still cell.
+fn cell_work<D: Space>(
+    bodies: &[crate::body::Body<D>],
+    interactions: &crate::interaction::Interactions<D>,
+    cell: &crate::cell::Cell,
+    homo: bool,
+) -> crate::math::Real {
+    use crate::shape::ShapeGeometry;
+    let l_grad = cell.vel_grad;
+    if l_grad.iter().all(|x| *x == 0.0) {
+        return 0.0;
+    }
+    let mut p = 0.0;
+    for i in interactions.list.iter() {
+        let Some(c) = i.contact.as_deref() else { continue };
+        let shift = if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { crate::math::Vec3::zeros() };
+        let rel = if homo {
+            let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+            if b1.shape.kind().is_boundary() || b2.shape.kind().is_boundary() {
+                continue; // walls do not follow the cell
+            }
+            to3(&b2.state.pos) + shift - to3(&b1.state.pos)
+        } else {
+            shift
+        };
+        p -= to3(&c.force_on_2()).dot(&(l_grad * rel));
+    }
+    p
 }

@@ -222,3 +222,56 @@ def test_elastic_cubic_lattice_under_shear_stress_gives_the_analytic_strain():
     assert strain[3] == pytest.approx(2 * a * stress[3] / ks, rel=2e-4)
     assert max(abs(w) for b in O.bodies for w in b.state.angVel) < 1e-9
     assert [strain[i] for i in (0, 1, 2, 4, 5)] == [0.0] * 5
+
+
+def test_energy_balance_of_a_deforming_cell():
+    # an elastic lattice compressed by a constant velGrad without damping moves affinely: the
+    # elastic energy stored is the work of the cell (velGradWork is minus it), the kinetic energy
+    # of the fluctuations stays zero; the explicit (left-point) work sum is O(1/steps) off
+    a, young = 1e-2, 1e7
+    r = _cubic_lattice(3, a, 1e-6, young)
+    O.engines = _engines(sudodem.PyRunner(command="pass", iterPeriod=1000))
+    O.engines[-1].damping = 0.0
+    O.trackEnergy = True
+    O.dt = 1e-5
+    rate = -2.0                        # 2e-3 strain over 1000 steps
+    O.cell.velGrad = sudodem.Matrix3(rate, 0, 0, 0, rate / 2, 0, 0, 0, 0)
+    n = 1000
+    O.run(n, True)
+    e = dict(O.energy.items())
+    assert "velGradWork" in e and e["velGradWork"] < 0
+    kn = young * r
+    # overlaps of the x, y and z contacts (27 spheres, one contact per axis) when the forces were
+    # last computed: at the start of the last step, after n - 1 steps of deformation
+    ex, ey = math.exp(rate * (n - 1) * O.dt), math.exp(rate / 2 * (n - 1) * O.dt)
+    el = 27 * sum(0.5 * kn * (2 * r - a * f) ** 2 for f in (ex, ey, 1.0))
+    assert e["elastPotential"] == pytest.approx(el, rel=1e-9)
+    assert e["kinTrans"] < 1e-12 * el and utils.kineticEnergy() < 1e-12 * el
+    assert -e["velGradWork"] == pytest.approx(el, rel=3.0 / n)
+
+
+def test_energy_total_is_constant_in_a_sheared_frictional_packing():
+    rng = np.random.default_rng(5)
+    n = 200
+    radii = rng.uniform(0.8e-3, 1.2e-3, n)
+    side = (np.sum(4 / 3 * np.pi * radii ** 3) / 0.62) ** (1 / 3)
+    O.reset()
+    O.periodic = True
+    O.cell.setBox(side, side, side)
+    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=0.4, density=2650))
+    for r in radii:
+        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
+    O.engines = _engines(sudodem.PyRunner(command="pass", iterPeriod=1000))
+    O.dt = 1e-6
+    O.run(3000, True)              # the overlapping random packing relaxes (damped) first
+    O.trackEnergy = True
+    def total():
+        return sum(v for _, v in O.energy.items())
+    t0 = total()
+    O.cell.velGrad = sudodem.Matrix3(0, 20, 0, 0, 0, 0, 0, 0, -5)     # shear xy with compression z
+    O.run(4000, True)
+    e = dict(O.energy.items())
+    work = -e["velGradWork"]
+    assert work > 0 and e["plastDissip"] > 0 and e["nonviscDamp"] > 0
+    # kinetic + elastic + dissipated + velGradWork stays constant: measured 4e-4 of the work
+    assert abs(total() - t0) < 2e-3 * work, e
