@@ -81,8 +81,16 @@ def _bounds(bodies):
     return lo, hi
 
 
+def _cell_corners(O):
+    """The 8 corners H·u (u ∈ {0, 1}³, bit k of the index = u_k) of the periodic cell."""
+    h = O.cell.hSize
+    return [[sum(h[r, k] * ((i >> k) & 1) for k in range(3)) for r in range(3)] for i in range(8)]
+
+
 def export(fileName, O=None, width=800, height=600):
-    """Write the 3D scene (or ``O``) as a POV-Ray file; returns the number of objects written."""
+    """Write the 3D scene (or ``O``) as a POV-Ray file; returns the number of objects written.
+    In a periodic scene the particles are drawn wrapped into the cell (``O.cell.wrapPt``) and
+    the cell's edges as thin grey cylinders; the camera frames the cell."""
     from . import _core, qt
     if O is None:
         from . import O as _O
@@ -90,6 +98,10 @@ def export(fileName, O=None, width=800, height=600):
     bodies = list(O.bodies)
     particles = [b for b in bodies if not isinstance(b.shape, (_core.Wall, _core.Facet))]
     lo, hi = _bounds(particles)
+    corners = _cell_corners(O) if O.periodic else []
+    if corners:   # a periodic scene is framed by its cell (the particles are drawn wrapped into it)
+        lo = [min(p[k] for p in corners) for k in range(3)]
+        hi = [max(p[k] for p in corners) for k in range(3)]
     c = [(lo[k] + hi[k]) / 2 for k in range(3)]
     diag = max(_math.dist(lo, hi), 1e-9)
     eye = [c[0] + 0.9 * diag, c[1] - 1.4 * diag, c[2] + 0.8 * diag]
@@ -100,9 +112,19 @@ def export(fileName, O=None, width=800, height=600):
            "light_source { %s color rgb 0.5 shadowless }" % _v([c[0] - diag, c[1] + diag, c[2] + diag]),
            "background { color rgb <1, 1, 1> }"]
     n = 0
+    if corners:
+        # the cell's 12 edges: corners differing in one reduced coordinate
+        rad = 1.5e-3 * diag
+        for i in range(8):
+            for k in range(3):
+                j = i | (1 << k)
+                if j != i:
+                    out.append("cylinder { %s, %s, %.6g pigment { color rgb <0.3, 0.3, 0.3> } }"
+                               % (_v(corners[i]), _v(corners[j]), rad))
     for b in bodies:
         s = b.shape
         col = _color(s.color, s.wire)
+        first = len(out)
         if isinstance(s, _core.Sphere):
             out.append("sphere { %s, %.9g %s }" % (_v(b.state.pos), s.radius, col))
         elif isinstance(s, _core.Superquadrics):
@@ -149,6 +171,12 @@ def export(fileName, O=None, width=800, height=600):
             out.append("box { %s, %s pigment { color rgb <0.85, 0.85, 0.8> } }" % (_v(a0), _v(a1)))
         else:
             continue
+        if corners and len(out) > first and not isinstance(s, (_core.Wall, _core.Facet)):
+            p = b.state.pos
+            w = O.cell.wrapPt(p)
+            d = [w[k] - p[k] for k in range(3)]
+            if any(d):
+                out[-1] = "object { %s translate %s }" % (out[-1], _v(d))
         n += 1
     d = _os.path.dirname(fileName)
     if d:

@@ -6,6 +6,7 @@ import re
 import shutil
 import struct
 
+import numpy as np
 import pytest
 
 import sudodem
@@ -60,3 +61,26 @@ def test_snapshot_without_povray_says_how_to_install(monkeypatch, tmp_path):
     monkeypatch.setattr(shutil, "which", lambda name: None)
     with pytest.raises(RuntimeError, match="apt-get install povray"):
         sudodem.snapshot(str(tmp_path / "x.png"))
+
+
+def test_periodic_scene_is_drawn_wrapped_into_its_cell(tmp_path):
+    O.reset()
+    O.periodic = True
+    O.cell.hSize = sudodem.Matrix3(1, 0.3, 0, 0, 1, 0, 0, 0, 1)     # a sheared cell
+    O.bodies.append(utils.sphere((0.5, 0.5, 0.5), 0.05))           # inside
+    O.bodies.append(utils.sphere((2.7, -0.4, 1.2), 0.05))          # outside: drawn at its image
+    f = tmp_path / "peri.pov"
+    assert sudodem.pov.export(str(f)) == 2
+    text = f.read_text()
+    assert len(re.findall(r"^cylinder \{", text, re.M)) == 12      # the cell's edges
+    assert "<1.3, 1, 0>" in text                                   # the corner H·(1, 1, 0)
+    m = re.findall(r"^object \{ sphere \{ <([^>]*)>, .*\} translate <([^>]*)> \}$", text, re.M)
+    assert len(m) == 1
+    p = [float(x) for x in m[0][0].split(",")]
+    d = [float(x) for x in m[0][1].split(",")]
+    w = [p[k] + d[k] for k in range(3)]
+    assert w == pytest.approx(list(O.cell.wrapPt((2.7, -0.4, 1.2))), abs=1e-8)
+    h = [[O.cell.hSize[i, j] for j in range(3)] for i in range(3)]
+    red = np.linalg.solve(np.array(h), np.array(w))                 # inside the cell
+
+    assert np.all(red >= 0) and np.all(red < 1)
