@@ -191,6 +191,96 @@ impl Cell {
     }
 }
 
+/// An integer change of the cell's basis: H' = H·M (columns of M in the old base vectors).
+pub type CellFlip = [[i32; 3]; 3];
+
+/// The skew |h_j·h_i|/|h_i|² of one base vector along another beyond which the cell is flipped
+/// automatically; a flip brings it within ½ (the 0.05 of hysteresis keeps a shear oscillating
+/// about a skew of ½ from flipping at every step). A body's span in cell coordinates grows with
+/// the skew (by 1 + skew in simple shear), so the flips keep it within 1.55 of its unsheared span.
+pub const AUTO_FLIP_SKEW: Real = 0.55;
+
+impl Cell {
+    /// The flip that reduces the cell's skew (YADE's `flipCell` best fit): while some base
+    /// vector h_j has a skew ratio r = h_j·h_i/|h_i|² along another with |r| > `threshold`, h_j ←
+    /// h_j − round(r)·h_i (Lagrange–Gauss reduction, ending with every |r| ≤ ½ for a threshold
+    /// ≥ ½). None when no ratio exceeds the threshold. The lattice of periodic images, hence the
+    /// physics, is the same in the flipped cell.
+    pub fn reduction(&self, threshold: Real) -> Option<CellFlip> {
+        let n = self.dim;
+        let mut h = self.h;
+        let mut m = [[0i32; 3]; 3];
+        for (k, row) in m.iter_mut().enumerate() {
+            row[k] = 1;
+        }
+        let mut flipped = false;
+        for _ in 0..64 {
+            let mut any = false;
+            for i in 0..n {
+                for j in 0..n {
+                    if i == j {
+                        continue;
+                    }
+                    let hi = h.column(i).into_owned();
+                    let ratio = h.column(j).dot(&hi) / hi.norm_squared();
+                    if ratio.abs() > threshold.max(0.5) && ratio.is_finite() {
+                        let k = ratio.round();
+                        let hj = h.column(j) - hi * k;
+                        h.set_column(j, &hj);
+                        for row in m.iter_mut() {
+                            row[j] -= k as i32 * row[i];
+                        }
+                        any = true;
+                    }
+                }
+            }
+            if !any {
+                break;
+            }
+            flipped = true;
+        }
+        flipped.then_some(m)
+    }
+
+    /// Apply a flip `m` (unimodular): H ← H·M (and the `hSize` of the last force computation);
+    /// `trsf` (the deformation) is unchanged. Returns M⁻¹, which maps an image shift s in the
+    /// old basis to the shift M⁻¹·s in the new one. Errors when `m` is not an integer matrix of
+    /// determinant ±1 with the third row and column of the identity in 2D.
+    pub fn apply_flip(&mut self, m: &CellFlip) -> Result<CellFlip, SimError> {
+        let mf = Mat3::from_fn(|r, c| m[r][c] as Real);
+        let ok2d = self.dim == 3 || (m[2] == [0, 0, 1] && m[0][2] == 0 && m[1][2] == 0);
+        let det = mf.determinant();
+        if !ok2d || (det.abs() - 1.0).abs() > 1e-9 {
+            return Err(SimError::range(
+                "flip",
+                format!("{m:?}"),
+                "must be an integer matrix of determinant ±1 (in 2D acting on the first two axes only)",
+            ));
+        }
+        let inv = mf.try_inverse().expect("unimodular");
+        let mut minv = [[0i32; 3]; 3];
+        for (r, row) in minv.iter_mut().enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                *x = inv[(r, c)].round() as i32;
+            }
+        }
+        self.h *= mf;
+        self.h_at_forces *= mf;
+        Ok(minv)
+    }
+}
+
+/// An image shift in a flipped basis: M⁻¹·s (`minv` from [`Cell::apply_flip`]); None when it
+/// leaves the range of a shift.
+pub fn flip_shift(minv: &CellFlip, s: &CellShift) -> Option<CellShift> {
+    let mut o = [0i16; 3];
+    for r in 0..3 {
+        let v: i64 = (0..3).map(|c| minv[r][c] as i64 * s[c] as i64).sum();
+        o[r] = i16::try_from(v).ok()?;
+    }
+    Some(o)
+}
+
 /// A body vector of dimension `D` as a 3-vector (z = 0 in 2D).
 #[inline]
 pub fn to3<V: Linear>(v: &V) -> Vec3 {

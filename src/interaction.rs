@@ -288,6 +288,19 @@ impl<D: Space> Interactions<D> {
         self.list[k].cell_dist = s;
         true
     }
+    /// Express every image shift in a flipped cell basis (`minv` of
+    /// [`crate::cell::Cell::apply_flip`]).
+    pub fn remap_shifts(&mut self, minv: &crate::cell::CellFlip) -> Result<(), crate::error::SimError> {
+        for i in self.list.iter_mut().filter(|i| i.cell_dist != [0; 3]) {
+            i.cell_dist = crate::cell::flip_shift(minv, &i.cell_dist).ok_or_else(|| {
+                crate::error::SimError::Invalid(format!(
+                    "the image shift {:?} of bodies #{} and #{} leaves the range of a shift in the flipped cell",
+                    i.cell_dist, i.id1, i.id2
+                ))
+            })?;
+        }
+        Ok(())
+    }
     /// Remove the interaction of a pair (if any).
     pub fn erase(&mut self, a: u32, b: u32) -> bool {
         let Some(i) = self.index.remove(&pair_key(a, b)) else {

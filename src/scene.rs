@@ -527,6 +527,19 @@ impl<D: Space> Scene<D> {
         e
     }
 
+    /// `O.cell.flipCell(flip)`: change the periodic cell to an equivalent basis H·M (`m`, or
+    /// the reduced basis of [`crate::cell::Cell::reduction`] when None; the identity if the cell
+    /// is already reduced), with the interactions' image shifts re-expressed in it. Returns M.
+    pub fn flip_cell(&mut self, m: Option<crate::cell::CellFlip>) -> Result<crate::cell::CellFlip, SimError> {
+        let m = match m {
+            Some(m) => m,
+            None => self.cell.reduction(0.5).unwrap_or([[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+        };
+        let minv = self.cell.apply_flip(&m)?;
+        self.interactions.remap_shifts(&minv)?;
+        Ok(m)
+    }
+
     /// A body's velocity less the mean field of a deforming periodic cell (`homoDeform` > 0:
     /// v − L·x with the velocity gradient the stored velocities include), its velocity otherwise.
     pub fn fluctuation_velocity(&self, b: &Body<D>) -> D::V {

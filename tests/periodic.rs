@@ -362,3 +362,67 @@ fn a_new_velocity_gradient_gives_the_boundary_pair_the_interior_forces() {
         }
     }
 }
+
+#[test]
+fn a_flipped_cell_gives_the_same_physics() {
+    let mut a = sheared_packing();
+    for e in a.engines.iter_mut() {
+        if let Engine::Collider(c) = &mut e.engine {
+            c.verlet_dist = 0.002; // a tight sweep: room for the doubled spans of the flipped cell
+        }
+    }
+    a.run(200).unwrap();
+    let bytes = sudodem::checkpoint::save(&a, &[]).unwrap();
+    let (mut b, _) = sudodem::checkpoint::load::<D3>(&bytes).unwrap();
+    // an equivalent basis: h2' = h2 − h1 (a skew of −1: the bodies' spans in cell coordinates
+    // double, which the Verlet distance of this packing leaves room for)
+    let m = b.flip_cell(Some([[1, -1, 0], [0, 1, 0], [0, 0, 1]])).unwrap();
+    assert_eq!(m, [[1, -1, 0], [0, 1, 0], [0, 0, 1]]);
+    assert!((b.cell.h - a.cell.h * Mat3::new(1.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)).norm() < 1e-15);
+    let crossing = |s: &Scene<D3>| s.interactions.list.iter().filter(|i| i.cell_dist != [0; 3]).count();
+    assert!(crossing(&a) > 20);
+    // every image is the same point in space: H'·s' = H·s
+    for (ia, ib) in a.interactions.list.iter().zip(&b.interactions.list) {
+        assert_eq!((ia.id1, ia.id2), (ib.id1, ib.id2));
+        let (pa, pb) = (a.cell.shift_vector(&ia.cell_dist), b.cell.shift_vector(&ib.cell_dist));
+        assert!((pa - pb).norm() < 1e-15, "{:?} {:?}", ia.cell_dist, ib.cell_dist);
+    }
+    a.run(300).unwrap();
+    b.run(300).unwrap();
+    assert_eq!(a.interactions.count_real(), b.interactions.count_real());
+    let mut worst: Real = 0.0;
+    for (x, y) in a.bodies.iter().zip(&b.bodies) {
+        worst = worst.max((x.state.pos - y.state.pos).norm()).max((x.state.vel - y.state.vel).norm() * 1e-3);
+    }
+    eprintln!("flipped vs straight after 300 steps: largest difference {worst:e} m");
+    assert!(worst < 1e-12, "{worst}");
+    assert!(a.cell.trsf == b.cell.trsf);
+    // the reduced basis of the flipped cell is the original one back (up to the sign of nothing)
+    let back = b.flip_cell(None).unwrap();
+    assert!((b.cell.h - a.cell.h).norm() < 1e-12, "{back:?}");
+}
+
+#[test]
+fn a_long_simple_shear_flips_the_cell_and_goes_on() {
+    let mut s = sheared_packing();
+    let rate = 40.0;
+    s.cell.set_vel_grad(Mat3::new(0.0, rate, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)).unwrap();
+    let mut flips = 0;
+    let mut last = s.cell.h[(0, 1)];
+    let steps = 4000; // γ = 3.2
+    for _ in 0..steps / 50 {
+        s.run(50).unwrap();
+        let h = s.cell.h;
+        if h[(0, 1)] < last {
+            flips += 1;
+        }
+        last = h[(0, 1)];
+        // the skew of h2 along h1 stays within the automatic threshold
+        let ratio = h.column(1).dot(&h.column(0)) / h.column(0).norm_squared();
+        assert!(ratio.abs() <= 1.0 + 1e-12, "{ratio}");
+    }
+    let gamma = rate * s.dt * steps as Real;
+    assert!(rel(s.cell.trsf[(0, 1)], gamma) < 1e-9, "trsf {} vs γ {gamma}", s.cell.trsf[(0, 1)]);
+    assert_eq!(flips, 3, "flips at γ = 0.55, 1.55, 2.55");
+    assert!(s.interactions.count_real() > 300);
+}

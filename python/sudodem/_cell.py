@@ -190,6 +190,16 @@ class Cell:
             raise ValueError(f"setBox: size must have {self._dim} components, got {len(vals)}")
         _core._cell_set(self._dim, "box", vals)
 
+    def flipCell(self, flip=None):
+        """Change the cell to an equivalent basis ``hSize·M`` (the same lattice of periodic images:
+        the physics is unchanged) and re-express the interactions' ``cellDist`` in it. ``flip``:
+        the integer matrix M (determinant ±1); None: the reduced basis (every base vector's skew
+        along another within ½; identity when already reduced). Returns M. ``trsf`` is kept. The
+        integrator flips a cell automatically once a skew exceeds 1 (simple shear γ > 1)."""
+        vals = None if flip is None else self._flat(flip, "flip")
+        m = _core._cell_flip(self._dim, vals)
+        return self._mat([[float(x) for x in r] for r in m])
+
     def _pt(self, p, name):
         np = _np()
         a = np.asarray([float(x) for x in p])

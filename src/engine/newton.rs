@@ -160,6 +160,15 @@ impl NewtonIntegrator {
             let e = c.step_map(dt);
             c.integrate(&e);
         }
+        if let Some(c) = scene.cell.as_deref_mut() {
+            // A cell sheared beyond a skew of 1 is flipped to its reduced basis (the same
+            // lattice of images): bodies keep a small span in cell coordinates however long the
+            // shear (the interactions' image shifts follow the basis).
+            if let Some(m) = c.reduction(crate::cell::AUTO_FLIP_SKEW) {
+                let minv = c.apply_flip(&m)?;
+                scene.interactions.remap_shifts(&minv)?;
+            }
+        }
         if !before.is_empty() {
             let mut e = 0.0;
             for (body, (v0, w0)) in scene.bodies.iter().zip(&before) {

@@ -35,9 +35,9 @@
 
 use super::peri_triax::cell_stress;
 use super::StepContext;
+use crate::cell::to3;
 use crate::cell::Mat3;
 use crate::error::SimError;
-use crate::cell::to3;
 use crate::math::{Real, Vec3};
 use crate::space::Space;
 use nalgebra::{DMatrix, DVector};
@@ -154,8 +154,8 @@ pub fn affine_stiffness<D: Space>(
     for i in interactions.list.iter() {
         let Some(c) = i.contact.as_deref() else { continue };
         let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-        let image = to3(&b2.state.pos)
-            + if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { Vec3::zeros() };
+        let image =
+            to3(&b2.state.pos) + if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { Vec3::zeros() };
         let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
         let l = image - to3(&from);
         let n = to3(&c.geom.normal);

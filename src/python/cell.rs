@@ -99,3 +99,29 @@ pub fn _cell_set(py: Python<'_>, dim: usize, name: &str, value: Vec<f64>) -> PyR
     });
     Ok(())
 }
+
+/// `O.cell.flipCell(flip)`: flip the cell to the basis H·M (`flip`: 9 integers by rows, or None
+/// for the reduced basis); returns M by rows.
+#[pyfunction]
+#[pyo3(signature = (dim, flip=None))]
+pub fn _cell_flip(py: Python<'_>, dim: usize, flip: Option<Vec<f64>>) -> PyResult<Vec<Vec<i64>>> {
+    let m = match flip {
+        None => None,
+        Some(v) => {
+            let m = mat(&v, "flip")?;
+            if !m.iter().all(|x| x.fract() == 0.0 && x.abs() < 1e6) {
+                return Err(PyValueError::new_err(format!("flip must be a matrix of integers, got {v:?}")));
+            }
+            Some(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)] as i32)))
+        }
+    };
+    let h = super::omega::global(dim);
+    let mut g = h.lock(py);
+    let m = crate::with_scene!(&mut *g, s, D => {
+        if !s.periodic {
+            return Err(PyValueError::new_err("flipCell needs a periodic scene (O.periodic = True)"));
+        }
+        s.flip_cell(m).map_err(sim_err)?
+    });
+    Ok(m.iter().map(|r| r.iter().map(|&x| x as i64).collect()).collect())
+}

@@ -176,6 +176,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(vtk::_outlines2d, m)?)?;
     m.add_function(wrap_pyfunction!(cell::_cell_get, m)?)?;
     m.add_function(wrap_pyfunction!(cell::_cell_set, m)?)?;
+    m.add_function(wrap_pyfunction!(cell::_cell_flip, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

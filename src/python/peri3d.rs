@@ -144,9 +144,9 @@ pub(crate) fn set_attr(c: &mut Peri3dController, name: &str, v: &Bound<'_, PyAny
             c.poisson_estimation = x;
         }
         "doneHook" => {
-            let s: String = v
-                .extract()
-                .map_err(|_| PyTypeError::new_err(format!("doneHook must be a string (Python code), got {}", type_name(v))))?;
+            let s: String = v.extract().map_err(|_| {
+                PyTypeError::new_err(format!("doneHook must be a string (Python code), got {}", type_name(v)))
+            })?;
             v.py().import("builtins")?.getattr("compile")?.call1((s.as_str(), "<doneHook>", "exec"))?;
             c.done_hook = s;
         }

@@ -353,3 +353,42 @@ def test_stress_defaults_to_the_cell_volume_in_a_periodic_scene():
     f = 1e5 * 0.004
     assert s[0, 0] == pytest.approx(-f * 0.1 / (0.12 * 0.1), rel=1e-6)
     assert dim2.utils.getStress2D(z_dim=0.1, area=0.24)[0, 0] == pytest.approx(s[0, 0] / 2, rel=1e-12)
+
+
+def test_a_long_2d_shear_flips_the_cell_and_flipcell_by_hand():
+    dim2.O.reset()
+    O2 = dim2.O
+    O2.periodic = True
+    O2.cell.setBox((1.0, 1.0))
+    m = O2.materials.append(dim2.FrictMat(Kn=1e5, Ks=1e5, frictionAngle=0.3, density=1000))
+    rng = np.random.default_rng(2)
+    for k in range(60):
+        O2.bodies.append(dim2.utils.disk(tuple(rng.uniform(0, 1, 2)), 0.05, material=m))
+    O2.engines = _disk_engines()
+    O2.engines[-1].damping = 0.2
+    O2.dt = 1e-4
+    O2.cell.velGrad = Matrix2(0, 2, 0, 0)
+    skews = []
+    for _ in range(20):            # γ = 4: a cell that never flipped would have failed near γ ≈ 3
+        O2.run(1000, True)
+        h = _np(O2.cell.hSize, 2)
+        skews.append(h[0, 1] / h[1, 1])
+    assert O2.cell.trsf[0, 1] == pytest.approx(4.0, rel=1e-9)       # the deformation goes on
+    assert max(abs(x) for x in skews) <= 0.55 + 1e-12 and min(skews) < 0
+    # a hand flip returns the matrix and keeps every image where it was
+    O2.cell.velGrad = Matrix2(0, 0, 0, 0)
+    before = {(i.id1, i.id2): np.array(list(i.cellDist)) for i in O2.interactions}
+    h0 = _np(O2.cell.hSize, 2)
+    M = O2.cell.flipCell(Matrix2(1, 1, 0, 1))
+    assert _np(M, 2).tolist() == [[1, 1], [0, 1]]
+    h1 = _np(O2.cell.hSize, 2)
+    assert h1 == pytest.approx(h0 @ np.array([[1, 1], [0, 1]]), abs=1e-15)
+    for i in O2.interactions:
+        s0 = before[(i.id1, i.id2)]
+        assert h1 @ np.array(list(i.cellDist)) == pytest.approx(h0 @ s0, abs=1e-15)
+    assert _np(O2.cell.flipCell(), 2).tolist() == [[1, -1], [0, 1]]   # the reduced basis back
+    assert _np(O2.cell.flipCell(), 2).tolist() == [[1, 0], [0, 1]]    # already reduced
+    with pytest.raises(ValueError, match="determinant"):
+        O2.cell.flipCell(Matrix2(2, 0, 0, 1))
+    with pytest.raises(ValueError, match="integers"):
+        O2.cell.flipCell(Matrix2(1, 0.5, 0, 1))
