@@ -194,19 +194,17 @@ impl Cell {
 /// An integer change of the cell's basis: H' = H·M (columns of M in the old base vectors).
 pub type CellFlip = [[i32; 3]; 3];
 
-/// The skew |h_j·h_i|/|h_i|² of one base vector along another beyond which the cell is flipped
-/// automatically; a flip brings it within ½ (the 0.05 of hysteresis keeps a shear oscillating
-/// about a skew of ½ from flipping at every step). A body's span in cell coordinates grows with
-/// the skew (by 1 + skew in simple shear), so the flips keep it within 1.55 of its unsheared span.
-pub const AUTO_FLIP_SKEW: Real = 0.55;
+/// The automatic flip is taken when it shrinks a body's largest span in cell coordinates at
+/// least by this factor (the hysteresis keeps a shear oscillating about the break-even from
+/// flipping back and forth at every step).
+pub const AUTO_FLIP_GAIN: Real = 0.95;
 
 impl Cell {
-    /// The flip that reduces the cell's skew (YADE's `flipCell` best fit): while some base
-    /// vector h_j has a skew ratio r = h_j·h_i/|h_i|² along another with |r| > `threshold`, h_j ←
-    /// h_j − round(r)·h_i (Lagrange–Gauss reduction, ending with every |r| ≤ ½ for a threshold
-    /// ≥ ½). None when no ratio exceeds the threshold. The lattice of periodic images, hence the
-    /// physics, is the same in the flipped cell.
-    pub fn reduction(&self, threshold: Real) -> Option<CellFlip> {
+    /// The flip to the reduced basis (YADE's `flipCell` best fit): while some base vector h_j
+    /// has a skew ratio r = h_j·h_i/|h_i|² along another with |r| > ½, h_j ← h_j − round(r)·h_i
+    /// (Lagrange–Gauss reduction). None when the cell is already reduced. The lattice of periodic
+    /// images, hence the physics, is the same in the flipped cell.
+    pub fn reduction(&self) -> Option<CellFlip> {
         let n = self.dim;
         let mut h = self.h;
         let mut m = [[0i32; 3]; 3];
@@ -223,7 +221,7 @@ impl Cell {
                     }
                     let hi = h.column(i).into_owned();
                     let ratio = h.column(j).dot(&hi) / hi.norm_squared();
-                    if ratio.abs() > threshold.max(0.5) && ratio.is_finite() {
+                    if ratio.abs() > 0.5 + 1e-12 && ratio.is_finite() {
                         let k = ratio.round();
                         let hj = h.column(j) - hi * k;
                         h.set_column(j, &hj);
@@ -242,19 +240,36 @@ impl Cell {
         flipped.then_some(m)
     }
 
+    /// How far a body of unit extent along every axis reaches in cell coordinates with base `h`:
+    /// max_k Σ_j |H⁻¹_kj| (the periodic collider needs a body's span there below ½).
+    pub fn span_factor(&self, h: &Mat3) -> Real {
+        let Some(inv) = h.try_inverse() else { return Real::INFINITY };
+        (0..self.dim).map(|k| (0..self.dim).map(|j| inv[(k, j)].abs()).sum::<Real>()).fold(0.0, Real::max)
+    }
+
+    /// The automatic flip of a sheared cell: the reduced basis when it shrinks the bodies' spans
+    /// in cell coordinates ([`Self::span_factor`]) by [`AUTO_FLIP_GAIN`] or more (a 1:1 simple
+    /// shear flips at γ ≈ 0.54, 1.54, …; an elongated cell sheared along its long side later).
+    pub fn auto_flip(&self) -> Option<CellFlip> {
+        let m = self.reduction()?;
+        let mf = Mat3::from_fn(|r, c| m[r][c] as Real);
+        (self.span_factor(&(self.h * mf)) < AUTO_FLIP_GAIN * self.span_factor(&self.h)).then_some(m)
+    }
+
     /// Apply a flip `m` (unimodular): H ← H·M (and the `hSize` of the last force computation);
     /// `trsf` (the deformation) is unchanged. Returns M⁻¹, which maps an image shift s in the
     /// old basis to the shift M⁻¹·s in the new one. Errors when `m` is not an integer matrix of
-    /// determinant ±1 with the third row and column of the identity in 2D.
+    /// determinant 1 (−1 would turn the cell inside out: a negative volume) with the third row
+    /// and column of the identity in 2D.
     pub fn apply_flip(&mut self, m: &CellFlip) -> Result<CellFlip, SimError> {
         let mf = Mat3::from_fn(|r, c| m[r][c] as Real);
         let ok2d = self.dim == 3 || (m[2] == [0, 0, 1] && m[0][2] == 0 && m[1][2] == 0);
         let det = mf.determinant();
-        if !ok2d || (det.abs() - 1.0).abs() > 1e-9 {
+        if !ok2d || (det - 1.0).abs() > 1e-9 {
             return Err(SimError::range(
                 "flip",
                 format!("{m:?}"),
-                "must be an integer matrix of determinant ±1 (in 2D acting on the first two axes only)",
+                "must be an integer matrix of determinant 1 (in 2D acting on the first two axes only)",
             ));
         }
         let inv = mf.try_inverse().expect("unimodular");

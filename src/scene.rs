@@ -533,7 +533,7 @@ impl<D: Space> Scene<D> {
     pub fn flip_cell(&mut self, m: Option<crate::cell::CellFlip>) -> Result<crate::cell::CellFlip, SimError> {
         let m = match m {
             Some(m) => m,
-            None => self.cell.reduction(0.5).unwrap_or([[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+            None => self.cell.reduction().unwrap_or([[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
         };
         let minv = self.cell.apply_flip(&m)?;
         self.interactions.remap_shifts(&minv)?;

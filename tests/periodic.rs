@@ -143,7 +143,11 @@ fn a_constant_velocity_gradient_moves_cell_and_lattice_affinely() {
     s.run(2000).unwrap();
     let t = s.time;
     let f = (l * t).exp();
-    assert!((s.cell.h - f * h0).norm() < 1e-12, "hSize = exp(tL) hSize0: {}", (s.cell.h - f * h0).norm());
+    // hSize = exp(tL)·hSize0 up to the flips of the sheared cell: an integer basis change M
+    let mm = (f * h0).try_inverse().unwrap() * s.cell.h;
+    assert!(mm.iter().all(|x| (x - x.round()).abs() < 1e-10), "hSize = exp(tL) hSize0 M, M integer: {mm}");
+    assert!((mm.determinant() - 1.0).abs() < 1e-10);
+    assert!(mm != Mat3::identity(), "this shear (γxy = 1) flips the cell");
     assert!((s.cell.trsf - f).norm() < 1e-12);
     for (b, x) in s.bodies.iter().zip(&x0) {
         let want = f * x;
@@ -397,9 +401,39 @@ fn a_flipped_cell_gives_the_same_physics() {
     eprintln!("flipped vs straight after 300 steps: largest difference {worst:e} m");
     assert!(worst < 1e-12, "{worst}");
     assert!(a.cell.trsf == b.cell.trsf);
-    // the reduced basis of the flipped cell is the original one back (up to the sign of nothing)
+    // the reduced basis of the flipped cell is the original one back
     let back = b.flip_cell(None).unwrap();
     assert!((b.cell.h - a.cell.h).norm() < 1e-12, "{back:?}");
+    // a flip of determinant −1 would turn the cell inside out
+    assert!(b.flip_cell(Some([[0, 1, 0], [1, 0, 0], [0, 0, 1]])).is_err());
+    assert!(b.flip_cell(Some([[2, 0, 0], [0, 1, 0], [0, 0, 1]])).is_err());
+}
+
+#[test]
+fn an_elongated_cell_flips_only_when_it_shrinks_the_spans() {
+    // A 3:1 cell sheared along its long side. At γ = 0.19 the Lagrange–Gauss reduction would
+    // already flip (h1 − h2) and widen a body's span along y in cell coordinates from 1 to 1.27:
+    // the automatic flip waits until a flip shrinks the spans by 5 %.
+    let mut c = sudodem::cell::Cell::new(2);
+    c.set_box(&[3.0, 1.0]).unwrap();
+    let at = |c: &mut sudodem::cell::Cell, g: Real| c.h = Mat3::new(3.0, g, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+    at(&mut c, 0.19);
+    let m = c.reduction().expect("reducible");
+    let mf = Mat3::from_fn(|r, q| m[r][q] as Real);
+    assert!((c.span_factor(&(c.h * mf)) - 3.81 / 3.0).abs() < 1e-12 && c.span_factor(&c.h) == 1.0);
+    assert!(c.auto_flip().is_none());
+    let mut first = None;
+    for k in 0..400 {
+        let g = 0.01 * k as Real;
+        at(&mut c, g);
+        if let Some(m) = c.auto_flip() {
+            let mf = Mat3::from_fn(|r, q| m[r][q] as Real);
+            assert!(c.span_factor(&(c.h * mf)) < 0.95 * c.span_factor(&c.h));
+            first.get_or_insert(g);
+        }
+    }
+    let g = first.expect("a long enough shear flips");
+    assert!(g > 1.0 && g < 1.3, "first automatic flip at γ = {g}");
 }
 
 #[test]
@@ -417,12 +451,12 @@ fn a_long_simple_shear_flips_the_cell_and_goes_on() {
             flips += 1;
         }
         last = h[(0, 1)];
-        // the skew of h2 along h1 stays within the automatic threshold
+        // the skew of h2 along h1 stays within the break-even of the automatic flip (γ ≈ 0.54)
         let ratio = h.column(1).dot(&h.column(0)) / h.column(0).norm_squared();
-        assert!(ratio.abs() <= 1.0 + 1e-12, "{ratio}");
+        assert!(ratio.abs() <= 0.54, "{ratio}");
     }
     let gamma = rate * s.dt * steps as Real;
     assert!(rel(s.cell.trsf[(0, 1)], gamma) < 1e-9, "trsf {} vs γ {gamma}", s.cell.trsf[(0, 1)]);
-    assert_eq!(flips, 3, "flips at γ = 0.55, 1.55, 2.55");
+    assert_eq!(flips, 3, "flips at γ = 0.54, 1.54, 2.54");
     assert!(s.interactions.count_real() > 300);
 }

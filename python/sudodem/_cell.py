@@ -193,9 +193,10 @@ class Cell:
     def flipCell(self, flip=None):
         """Change the cell to an equivalent basis ``hSize·M`` (the same lattice of periodic images:
         the physics is unchanged) and re-express the interactions' ``cellDist`` in it. ``flip``:
-        the integer matrix M (determinant ±1); None: the reduced basis (every base vector's skew
+        the integer matrix M (determinant 1); None: the reduced basis (every base vector's skew
         along another within ½; identity when already reduced). Returns M. ``trsf`` is kept. The
-        integrator flips a cell automatically once a skew exceeds 1 (simple shear γ > 1)."""
+        integrator flips a sheared cell automatically when the reduced basis shrinks the bodies'
+        spans in cell coordinates by 5 % or more (a square cell in simple shear: at γ ≈ 0.54)."""
         vals = None if flip is None else self._flat(flip, "flip")
         m = _core._cell_flip(self._dim, vals)
         return self._mat([[float(x) for x in r] for r in m])

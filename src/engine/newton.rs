@@ -69,13 +69,20 @@ impl NewtonIntegrator {
         // (with a deforming periodic cell: the fluctuations, which the damping acts on)
         let before: Vec<(D::V, D::A)> = if scene.energy.enabled && !quiet {
             let fluct = |b: &crate::body::Body<D>| match homo {
-                Some((_, _, lprev)) => b.state.vel - mean(&b.state.pos, lprev),
-                None => b.state.vel,
+                Some((_, _, lprev)) if b.dynamic => b.state.vel - mean(&b.state.pos, lprev),
+                _ => b.state.vel,
             };
             scene.bodies.iter().map(|b| (fluct(b), b.state.ang_vel)).collect()
         } else {
             vec![]
         };
+        // The work of the deforming cell over this step, at its start (left-point sum of
+        // the power: the forces, positions and cell the step starts from).
+        if scene.energy.enabled && !quiet {
+            if let Some(c) = scene.cell.as_deref() {
+                scene.energy.vel_grad_work -= cell_work(scene.bodies, scene.interactions, c, homo.is_some()) * dt;
+            }
+        }
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
@@ -149,11 +156,6 @@ impl NewtonIntegrator {
             )));
         }
         self.max_velocity_sq = vmax2;
-        if scene.energy.enabled && !quiet {
-            if let Some(c) = scene.cell.as_deref() {
-                scene.energy.vel_grad_work -= cell_work(scene.bodies, scene.interactions, c, homo.is_some()) * dt;
-            }
-        }
         if let (Some(c), Some((e, _, _))) = (scene.cell.as_deref_mut(), homo) {
             c.integrate(e);
         } else if let Some(c) = scene.cell.as_deref_mut() {
@@ -161,10 +163,10 @@ impl NewtonIntegrator {
             c.integrate(&e);
         }
         if let Some(c) = scene.cell.as_deref_mut() {
-            // A cell sheared beyond a skew of 1 is flipped to its reduced basis (the same
-            // lattice of images): bodies keep a small span in cell coordinates however long the
-            // shear (the interactions' image shifts follow the basis).
-            if let Some(m) = c.reduction(crate::cell::AUTO_FLIP_SKEW) {
+            // A sheared cell is flipped to its reduced basis (the same lattice of images) when
+            // that shrinks the bodies' spans in cell coordinates: they stay small however long
+            // the shear (the interactions' image shifts follow the basis).
+            if let Some(m) = c.auto_flip() {
                 let minv = c.apply_flip(&m)?;
                 scene.interactions.remap_shifts(&minv)?;
             }
@@ -202,28 +204,44 @@ impl NewtonIntegrator {
             scene.energy.local_damping += e;
             // The viscous contact forces of this step (stored in the contacts' physics) times the
             // relative displacement of their contact points in this step, at the mean velocity.
+            // With a deforming cell the velocities before and after are both taken as
+            // fluctuations (the mean field of the step removed from the stored ones) and the
+            // relative velocity the mean field gives the contact is added once.
             let mut ev = 0.0;
             let vel_at =
                 |b: usize, c: &D::V, v: &D::V, w: &D::A| *v + D::ang_cross(w, &(*c - scene.bodies[b].state.pos));
+            let fluct_after = |b: usize| {
+                let body = &scene.bodies[b];
+                match homo {
+                    Some((_, l, _)) if body.dynamic => body.state.vel - mean(&body.state.pos, l),
+                    _ => body.state.vel,
+                }
+            };
             for i in &scene.interactions.list {
                 let (Some(gm), Some(ph)) = (i.geom(), i.phys()) else { continue };
                 let f = gm.normal * ph.normal_viscous + ph.shear_viscous;
                 let (a, b) = (i.id1 as usize, i.id2 as usize);
                 let c = gm.contact_point;
-                let sa = &scene.bodies[a].state;
-                let sb = &scene.bodies[b].state;
-                // Body 2 through its periodic image: displaced by H·s, moving with the cell.
-                let (cb, vimg) = match scene.cell.as_deref() {
-                    Some(cl) if i.cell_dist != [0; 3] => (
+                let (sa, sb) = (&scene.bodies[a].state, &scene.bodies[b].state);
+                // Body 2 through its periodic image: displaced by H·s.
+                let (cb, vmean) = match scene.cell.as_deref() {
+                    Some(cl) => (
                         c - from3::<D::V>(&cl.shift_vector(&i.cell_dist)),
-                        from3::<D::V>(&cl.shift_velocity(&i.cell_dist)),
+                        from3::<D::V>(&mean_field_relative_velocity(
+                            scene.bodies,
+                            i,
+                            cl,
+                            &cl.prev_vel_grad,
+                            homo.is_some(),
+                        )),
                     ),
-                    _ => (c, D::V::zero()),
+                    None => (c, D::V::zero()),
                 };
-                let va = (vel_at(a, &c, &before[a].0, &before[a].1) + vel_at(a, &c, &sa.vel, &sa.ang_vel)) * 0.5;
+                let va =
+                    (vel_at(a, &c, &before[a].0, &before[a].1) + vel_at(a, &c, &fluct_after(a), &sa.ang_vel)) * 0.5;
                 let vb =
-                    (vel_at(b, &cb, &before[b].0, &before[b].1) + vel_at(b, &cb, &sb.vel, &sb.ang_vel)) * 0.5 + vimg;
-                ev -= f.dot(&(vb - va)) * dt;
+                    (vel_at(b, &cb, &before[b].0, &before[b].1) + vel_at(b, &cb, &fluct_after(b), &sb.ang_vel)) * 0.5;
+                ev -= f.dot(&(vb - va + vmean)) * dt;
             }
             scene.energy.viscous += ev;
         }
@@ -231,17 +249,40 @@ impl NewtonIntegrator {
     }
 }
 
+/// The relative velocity the cell's mean field gives body 2 (through its image) with respect
+/// to body 1 of an interaction: L·(d₂x₂ + H s − d₁x₁), dᵢ = 1 for a body that follows the cell
+/// (`homo`, dynamic), 0 for one that does not (walls, fixed bodies, `homoDeform` = 0: only the
+/// images move with the cell).
+fn mean_field_relative_velocity<D: Space>(
+    bodies: &[crate::body::Body<D>],
+    i: &crate::interaction::Interaction<D>,
+    cell: &crate::cell::Cell,
+    l_grad: &Mat3,
+    homo: bool,
+) -> crate::math::Vec3 {
+    let mut rel = if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { crate::math::Vec3::zeros() };
+    if homo {
+        let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+        if b2.dynamic {
+            rel += to3(&b2.state.pos);
+        }
+        if b1.dynamic {
+            rel -= to3(&b1.state.pos);
+        }
+    }
+    l_grad * rel
+}
+
 /// The power the deforming periodic cell puts into the packing: the contact forces on body 2
-/// times the relative velocity the cell imposes on their contact, −Σ_c f₂·(L l) = V σ:L with the
-/// bodies following the cell (`homo`: l the branch vector to body 2's image), only the images'
-/// −Σ_c f₂·(L H s) without (`homoDeform` = 0). Zero for a still cell.
+/// times the relative velocity the cell's mean field imposes on their contact
+/// ([`mean_field_relative_velocity`]), −Σ_c f₂·L(x₂ + H s − x₁) = V σ:L for bodies that all
+/// follow the cell. Zero for a still cell.
 fn cell_work<D: Space>(
     bodies: &[crate::body::Body<D>],
     interactions: &crate::interaction::Interactions<D>,
     cell: &crate::cell::Cell,
     homo: bool,
-) -> crate::math::Real {
-    use crate::shape::ShapeGeometry;
+) -> Real {
     let l_grad = cell.vel_grad;
     if l_grad.iter().all(|x| *x == 0.0) {
         return 0.0;
@@ -249,17 +290,7 @@ fn cell_work<D: Space>(
     let mut p = 0.0;
     for i in interactions.list.iter() {
         let Some(c) = i.contact.as_deref() else { continue };
-        let shift = if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { crate::math::Vec3::zeros() };
-        let rel = if homo {
-            let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-            if b1.shape.kind().is_boundary() || b2.shape.kind().is_boundary() {
-                continue; // walls do not follow the cell
-            }
-            to3(&b2.state.pos) + shift - to3(&b1.state.pos)
-        } else {
-            shift
-        };
-        p -= to3(&c.force_on_2()).dot(&(l_grad * rel));
+        p -= to3(&c.force_on_2()).dot(&mean_field_relative_velocity(bodies, i, cell, &l_grad, homo));
     }
     p
 }

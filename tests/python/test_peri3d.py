@@ -247,7 +247,37 @@ def test_energy_balance_of_a_deforming_cell():
     el = 27 * sum(0.5 * kn * (2 * r - a * f) ** 2 for f in (ex, ey, 1.0))
     assert e["elastPotential"] == pytest.approx(el, rel=1e-9)
     assert e["kinTrans"] < 1e-12 * el and utils.kineticEnergy() < 1e-12 * el
-    assert -e["velGradWork"] == pytest.approx(el, rel=3.0 / n)
+    assert -e["velGradWork"] == pytest.approx(el, rel=1.5 / n)
+
+
+def test_energy_balance_with_a_floor_wall_in_a_deforming_cell():
+    # the lattice resting on a floor (a wall does not follow the cell) is squeezed towards it:
+    # the work of the cell includes the wall contacts' (the bodies move with the mean field, the
+    # wall does not); elastic + velGradWork stays zero. The bodies' degrees of freedom are
+    # blocked: without fluctuations they follow the cell exactly and stay pressed on the floor.
+    a, young = 1e-2, 1e7
+    r = _cubic_lattice(3, a, 1e-6, young)
+    for b in O.bodies:
+        b.state.blockedDOFs = "xyzXYZ"
+    O.bodies.append(utils.wall(0.5 * a - r * (1 - 1e-6), axis=2, sense=1))
+    O.engines = [sudodem.ForceResetter(),
+                 sudodem.InsertionSortCollider([sudodem.Bo1_Sphere_Aabb(), sudodem.Bo1_Wall_Aabb()]),
+                 sudodem.InteractionLoop([sudodem.Ig2_Sphere_Sphere_ScGeom(), sudodem.Ig2_Wall_Sphere_ScGeom()],
+                                         [sudodem.Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [sudodem.Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 sudodem.NewtonIntegrator(damping=0.0)]
+    O.trackEnergy = True
+    O.dt = 1e-5
+    O.cell.velGrad = sudodem.Matrix3(0, 0, 0, 0, 0, 0, 0, 0, -2.0)
+    n = 1000
+    O.run(n, True)
+    e = dict(O.energy.items())
+    walls = [i for i in O.interactions if i.isReal and (i.id1 == 27 or i.id2 == 27)]
+    assert len(walls) == 9 and all(i.geom.penetrationDepth > 0.9 * 0.01 * a / 2 for i in walls)
+    assert e["elastPotential"] > 0 and e["kinTrans"] == 0.0
+    # (the wall's share of the stored energy: 9 contacts squeezed by z0·(1 − e^{-0.02}) vs 27
+    # sphere contacts by a·(1 − e^{-0.02}): without the wall term the balance would be 8 % off)
+    assert -e["velGradWork"] == pytest.approx(e["elastPotential"], rel=1.5 / n)
 
 
 def test_energy_total_is_constant_in_a_sheared_frictional_packing():
