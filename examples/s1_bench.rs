@@ -15,7 +15,8 @@
 //!   the cost of the periodic collider and of the contacts through the faces). Without its side
 //!   walls the bed is no longer in equilibrium (the walls carried its lateral thrust, which the
 //!   images take up only after it rearranges): settle it first with `SETTLE`.
-//! - `SETTLE` (0): untimed steps before the warm-up (both variants, so that they compare).
+//! - `SETTLE` (0): untimed steps before the warm-up (both variants, so that they compare). The
+//!   periodic bed settled in its cell is `bench/data/s1_periodic_settled_state.txt.gz` (`STATE=`).
 //! - `DUMP` (unset): write the final state of the (last) run to this path, in the format of the
 //!   start state (id x y z radius vx vy vz wx wy wz), for comparison with YADE's.
 //!
