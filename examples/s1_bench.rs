@@ -17,6 +17,8 @@
 //!   images take up only after it rearranges): settle it first with `SETTLE`.
 //! - `SETTLE` (0): untimed steps before the warm-up (both variants, so that they compare). The
 //!   periodic bed settled in its cell is `bench/data/s1_periodic_settled_state.txt.gz` (`STATE=`).
+//! - `VERLET` (unset: 0.5 r): the collider's Verlet distance in metres; `VERLET=0` refreshes the
+//!   boxes at every step (the periodic and the walled refresh compared).
 //! - `DUMP` (unset): write the final state of the (last) run to this path, in the format of the
 //!   start state (id x y z radius vx vy vz wx wy wz), for comparison with YADE's.
 //!
@@ -155,6 +157,15 @@ fn main() {
             }
             s.periodic = true;
             s.cell.set_box(&[s1::L, s1::L, 1.0]).unwrap();
+        }
+        if let Ok(v) = param("VERLET", "").parse::<Real>() {
+            // the collider's Verlet distance (absolute; 0: the boxes are refreshed every step,
+            // which measures the cost of a refresh)
+            for e in s.engines.iter_mut() {
+                if let Engine::Collider(c) = &mut e.engine {
+                    c.verlet_dist = v;
+                }
+            }
         }
         s.run(settle).unwrap();
         let t_w = Instant::now();

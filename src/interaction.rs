@@ -227,11 +227,14 @@ pub struct Interactions<D: Space> {
     /// Insertions and removals since the list was last sorted (kept in checkpoints: it decides
     /// when the list is re-sorted, hence the order of force assembly).
     changes: usize,
+    /// Insertions and erasures since the list was made (never reset; not saved).
+    #[serde(skip)]
+    modifications: u64,
 }
 
 impl<D: Space> Default for Interactions<D> {
     fn default() -> Self {
-        Interactions { list: vec![], index: FxHashMap::default(), changes: 0 }
+        Interactions { list: vec![], index: FxHashMap::default(), changes: 0, modifications: 0 }
     }
 }
 
@@ -269,6 +272,7 @@ impl<D: Space> Interactions<D> {
         self.index.insert(k, self.list.len() as u32);
         self.list.push(Interaction::new(id1, id2));
         self.changes += 1;
+        self.modifications += 1;
         true
     }
     /// Add a potential interaction seeing body `id2` through the periodic image shift `s`; an
@@ -309,6 +313,7 @@ impl<D: Space> Interactions<D> {
         let i = i as usize;
         self.list.swap_remove(i);
         self.changes += 1;
+        self.modifications += 1;
         if i < self.list.len() {
             let moved = &self.list[i];
             self.index.insert(pair_key(moved.id1, moved.id2), i as u32);
@@ -334,6 +339,11 @@ impl<D: Space> Interactions<D> {
         self.list.sort_unstable_by_key(|i| pair_key(i.id1, i.id2));
         self.rebuild_index();
         self.changes = 0;
+    }
+    /// The number of insertions and erasures so far (a collider that remembers the pairs it
+    /// made can tell whether anything else changed the list since).
+    pub fn modifications(&self) -> u64 {
+        self.modifications
     }
     /// Sort again once an eighth of the list has changed since the last sort.
     pub fn maybe_sort(&mut self) {

@@ -80,6 +80,11 @@ struct SapState {
     wraps: Vec<[i32; 3]>,
     #[serde(default)]
     h_ref: Option<Mat3>,
+    /// Periodic scenes: the pairs the last refresh made and the interactions' modification
+    /// count right after it (not saved: after a restart the first refresh is a full one, which
+    /// gives the same list).
+    #[serde(skip)]
+    made: Option<(u64, Vec<(u32, u32, CellShift)>)>,
 }
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -152,6 +157,7 @@ impl InsertionSortCollider {
             self.update_boxes(bodies, dt);
             self.sync_periodic(bodies, inter, c)?;
             self.update_infinite(bodies, inter);
+            self.note_made(inter);
             inter.maybe_sort();
             return Ok(());
         }
@@ -255,34 +261,95 @@ impl InsertionSortCollider {
     ) -> Result<(), SimError> {
         let st = &mut self.st;
         let nb = bodies.len();
+        // (the bodies' masks and dynamic flags in a compact array: the pair filter runs for
+        // every overlapping pair)
+        let flags: Vec<(i32, bool)> = bodies.iter().map(|b| (b.mask, b.dynamic)).collect();
         let (wraps, pairs) = periodic::image_pairs(&st.finite, &st.lo, &st.hi, cell, |a, b| {
-            may_collide(&bodies[a as usize], &bodies[b as usize])
+            let (fa, fb) = (flags[a as usize], flags[b as usize]);
+            (fa.0 & fb.0) != 0 && (fa.1 || fb.1)
         })?;
         st.wraps = wraps;
         st.h_ref = Some(cell.h);
-        let want: rustc_hash::FxHashSet<(u32, u32)> = pairs.iter().map(|p| (p.0, p.1)).collect();
-        let stale: Vec<(u32, u32)> = inter
-            .list
-            .iter()
-            .filter(|i| {
-                let (a, b) = (i.id1 as usize, i.id2 as usize);
-                if a >= nb || b >= nb || !bodies[a].bounded || !bodies[b].bounded {
-                    return true;
+        match st.made.take() {
+            // Nothing but this collider changed the interactions since its last refresh: only
+            // the pairs that changed are touched, in the order a full synchronisation would
+            // (the stale ones erased in list order, then the new ones inserted in pair order),
+            // so that both give the same list.
+            Some((mods, old)) if mods == inter.modifications() => {
+                let mut stale: Vec<(usize, u32, u32)> = vec![];
+                let mut fresh: Vec<(u32, u32, CellShift)> = vec![];
+                let (mut i, mut j) = (0, 0);
+                while i < old.len() || j < pairs.len() {
+                    let ko = old.get(i).map(|p| (p.0, p.1));
+                    let kn = pairs.get(j).map(|p| (p.0, p.1));
+                    match (ko, kn) {
+                        (Some(a), Some(b)) if a == b => {
+                            if old[i].2 != pairs[j].2 {
+                                fresh.push(pairs[j]);
+                            }
+                            i += 1;
+                            j += 1;
+                        }
+                        (Some(a), b) if b.is_none() || a < b.unwrap() => {
+                            if let Some(k) = inter.find(a.0, a.1) {
+                                stale.push((k, a.0, a.1));
+                            }
+                            i += 1;
+                        }
+                        _ => {
+                            fresh.push(pairs[j]);
+                            j += 1;
+                        }
+                    }
                 }
-                if st.is_inf[a] || st.is_inf[b] {
-                    return i.cell_dist != [0; 3];
+                stale.sort_unstable();
+                // erasing in list order as the full synchronisation's filter does: each
+                // swap_remove moves the last entry into the hole, so later positions are looked
+                // up again
+                let keys: Vec<(u32, u32)> = stale.iter().map(|s| (s.1, s.2)).collect();
+                for (a, b) in keys {
+                    inter.erase(a, b);
                 }
-                !want.contains(&crate::interaction::pair_key(i.id1, i.id2))
-            })
-            .map(|i| (i.id1, i.id2))
-            .collect();
-        for (a, b) in stale {
-            inter.erase(a, b);
+                for (a, b, s) in fresh {
+                    insert_ordered_shifted(inter, bodies, a, b, s);
+                }
+            }
+            _ => {
+                let want: rustc_hash::FxHashSet<(u32, u32)> = pairs.iter().map(|p| (p.0, p.1)).collect();
+                let stale: Vec<(u32, u32)> = inter
+                    .list
+                    .iter()
+                    .filter(|i| {
+                        let (a, b) = (i.id1 as usize, i.id2 as usize);
+                        if a >= nb || b >= nb || !bodies[a].bounded || !bodies[b].bounded {
+                            return true;
+                        }
+                        if st.is_inf[a] || st.is_inf[b] {
+                            return i.cell_dist != [0; 3];
+                        }
+                        !want.contains(&crate::interaction::pair_key(i.id1, i.id2))
+                    })
+                    .map(|i| (i.id1, i.id2))
+                    .collect();
+                for (a, b) in stale {
+                    inter.erase(a, b);
+                }
+                for &(a, b, s) in &pairs {
+                    insert_ordered_shifted(inter, bodies, a, b, s);
+                }
+            }
         }
-        for (a, b, s) in pairs {
-            insert_ordered_shifted(inter, bodies, a, b, s);
-        }
+        // (the modification count is taken after the walls' update: `note_made`)
+        st.made = Some((0, pairs));
         Ok(())
+    }
+
+    /// Record the interactions' modification count once a periodic refresh (pairs and walls) is
+    /// complete.
+    fn note_made<D: Space>(&mut self, inter: &Interactions<D>) {
+        if let Some(m) = self.st.made.as_mut() {
+            m.0 = inter.modifications();
+        }
     }
 
     fn update_boxes<D: Space>(&mut self, bodies: &[Body<D>], dt: Real) {
@@ -392,6 +459,7 @@ impl InsertionSortCollider {
             self.sync_periodic(bodies, inter, c)?;
             self.st.ready = true;
             self.update_infinite(bodies, inter);
+            self.note_made(inter);
             inter.sort_by_ids();
             return Ok(());
         }
