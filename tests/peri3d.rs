@@ -55,6 +55,7 @@ fn tree(seed: u64) -> Scene<D3> {
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn affine_stiffness_predicts_the_stress_change_of_an_affine_strain() {
     let base = tree(7);
     let mut probe = base.clone();

@@ -43,7 +43,12 @@ pub fn image_pairs(
 
 /// The wrap counts of the bodies and their boxes wrapped into the cell, with their ghost copies
 /// (module docs).
-fn wrapped_boxes(finite: &[u32], lo: &[Real], hi: &[Real], cell: &Cell) -> Result<(Vec<[i32; 3]>, Vec<RBox>), SimError> {
+fn wrapped_boxes(
+    finite: &[u32],
+    lo: &[Real],
+    hi: &[Real],
+    cell: &Cell,
+) -> Result<(Vec<[i32; 3]>, Vec<RBox>), SimError> {
     let n = cell.dim;
     let hinv = cell
         .h
@@ -280,6 +285,7 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
+    #[allow(clippy::needless_range_loop)]
     /// The grid finds exactly the pairs (and shifts) of the sort-and-sweep, in 2D and 3D, in
     /// orthogonal and sheared cells, dense and dilute, with bodies far outside the cell.
     #[test]

@@ -55,6 +55,9 @@ pub struct InsertionSortCollider {
     st: SapState,
 }
 
+/// A pair of bodies and the image shift of the second.
+type ShiftedPair = (u32, u32, CellShift);
+
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 struct SapState {
     ready: bool,
@@ -84,7 +87,7 @@ struct SapState {
     /// count right after it (not saved: after a restart the first refresh is a full one, which
     /// gives the same list).
     #[serde(skip)]
-    made: Option<(u64, Vec<(u32, u32, CellShift)>)>,
+    made: Option<(u64, Vec<ShiftedPair>)>,
 }
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]

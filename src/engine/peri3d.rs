@@ -188,6 +188,7 @@ pub fn affine_stiffness<D: Space>(
 
 /// The isotropic elastic stiffness (Voigt, engineering shear strains) of Young's modulus `e` and
 /// Poisson's ratio `nu`.
+#[allow(clippy::needless_range_loop)]
 pub fn isotropic_stiffness(e: Real, nu: Real) -> [[Real; 6]; 6] {
     let lambda = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
     let g = e / (2.0 * (1.0 + nu));
