@@ -30,6 +30,19 @@ def _engines(ctrl, before_newton=True):
     return e + ([ctrl, n] if before_newton else [n, ctrl])
 
 
+def _random_spheres(n, phi, seed, friction):
+    """n polydisperse spheres at random positions in a periodic cell of solid fraction phi."""
+    rng = np.random.default_rng(seed)
+    radii = rng.uniform(0.8e-3, 1.2e-3, n)
+    side = (np.sum(4 / 3 * np.pi * radii ** 3) / phi) ** (1 / 3)
+    O.reset()
+    O.periodic = True
+    O.cell.setBox(side, side, side)
+    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=friction, density=2650))
+    for r in radii:
+        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
+
+
 def _gas():
     O.reset()
     O.periodic = True
@@ -129,16 +142,7 @@ def test_elastic_cubic_lattice_under_mixed_control_gives_the_analytic_stress():
 
 @pytest.mark.parametrize("before_newton", [True, False])
 def test_frictional_packing_holds_its_lateral_stress_while_strained_axially(before_newton):
-    rng = np.random.default_rng(3)
-    n = 250
-    radii = rng.uniform(0.8e-3, 1.2e-3, n)
-    side = (np.sum(4 / 3 * np.pi * radii ** 3) / 0.45) ** (1 / 3)
-    O.reset()
-    O.periodic = True
-    O.cell.setBox(side, side, side)
-    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=math.atan(0.3), density=2650))
-    for r in radii:
-        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
+    _random_spheres(250, 0.45, seed=3, friction=math.atan(0.3))
     done = []
     builtins._iso3 = lambda: done.append(O.iter)
     iso = sudodem.PeriIsoCompressor(stresses=[-1e5], maxUnbalanced=1e-2, maxStrainRate=20, doneHook="_iso3()")
@@ -281,16 +285,7 @@ def test_energy_balance_with_a_floor_wall_in_a_deforming_cell():
 
 
 def test_energy_total_is_constant_in_a_sheared_frictional_packing():
-    rng = np.random.default_rng(5)
-    n = 200
-    radii = rng.uniform(0.8e-3, 1.2e-3, n)
-    side = (np.sum(4 / 3 * np.pi * radii ** 3) / 0.62) ** (1 / 3)
-    O.reset()
-    O.periodic = True
-    O.cell.setBox(side, side, side)
-    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=0.4, density=2650))
-    for r in radii:
-        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
+    _random_spheres(200, 0.62, seed=5, friction=0.4)
     O.engines = _engines(sudodem.PyRunner(command="pass", iterPeriod=1000))
     O.dt = 1e-6
     O.run(3000, True)              # the overlapping random packing relaxes (damped) first
