@@ -55,6 +55,8 @@ pub struct Body<D: Space> {
     pub wire: bool,
     /// Display only (SudoDEM's `shape.highlight`): drawn highlighted by viewers.
     pub highlight: bool,
+    /// The clump this body is a member of (`clumpId`), if any.
+    pub clump: Option<u32>,
 }
 
 impl<D: Space> Body<D> {
@@ -72,6 +74,7 @@ impl<D: Space> Body<D> {
             erased: false,
             wire: false,
             highlight: false,
+            clump: None,
         }
     }
 }

@@ -101,10 +101,17 @@ impl<D: Space> Forces<D> {
     /// applied forces and gravity `g`) over the mean force of the real contacts of the last
     /// step. NaN when there is no contact.
     pub fn unbalanced(&self, bodies: &[Body<D>], g: &D::V) -> Real {
+        use crate::shape::ShapeSet;
         let mut sum_f = 0.0;
         let mut nb = 0usize;
-        for b in bodies.iter().filter(|b| b.dynamic && !b.erased) {
-            let f = self.fb.get(b.id).map(|x| x.0).unwrap_or(D::V::zero()) + *g * b.state.mass;
+        for b in bodies.iter().filter(|b| b.dynamic && !b.erased && b.clump.is_none()) {
+            let own = |id: usize| self.fb.get(id).map(|x| x.0).unwrap_or(D::V::zero());
+            // a clump: the sum of its members' forces (its own entry holds them only after the
+            // integrator gathered them)
+            let f = match b.shape.as_clump() {
+                Some(c) => c.members.iter().fold(D::V::zero(), |a, &m| a + own(m as usize)),
+                None => own(b.id),
+            } + *g * b.state.mass;
             sum_f += f.norm();
             nb += 1;
         }

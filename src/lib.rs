@@ -55,6 +55,7 @@ pub mod bounding_volume;
 pub mod build;
 pub mod cell;
 pub mod checkpoint;
+pub mod clump;
 pub mod collider;
 pub mod contact;
 pub mod diagnostics;

@@ -59,6 +59,9 @@ pub struct Scene<D: Space> {
     /// Dissipated energies (`O.trackEnergy`).
     #[serde(default)]
     pub energy: EnergyTracker,
+    /// Ids of the clump bodies ([`crate::clump`]), in creation order.
+    #[serde(default)]
+    pub clumps: Vec<u32>,
     /// `O.periodic`: the scene is periodic in [`Scene::cell`].
     pub periodic: bool,
     /// `O.cell`: the periodic cell (used when [`Scene::periodic`]).
@@ -87,6 +90,7 @@ impl<D: Space> Default for Scene<D> {
             bodies_version: 0,
             engine_cursor: 0,
             energy: EnergyTracker::default(),
+            clumps: vec![],
             periodic: false,
             cell: crate::cell::Cell::new(D::N),
             requests: Default::default(),
@@ -253,6 +257,7 @@ impl<D: Space> Scene<D> {
             forces: &mut self.forces,
             energy: &mut self.energy,
             cell: if self.periodic { Some(&mut self.cell) } else { None },
+            clumps: &self.clumps,
             dt: self.dt,
             iter: self.iter,
             time: self.time,
@@ -459,7 +464,7 @@ impl<D: Space> Scene<D> {
     pub fn kinetic_energy(&self) -> Real {
         self.bodies
             .iter()
-            .filter(|b| b.dynamic)
+            .filter(|b| b.dynamic && b.clump.is_none())
             .map(|b| 0.5 * b.state.mass * self.fluctuation_velocity(b).norm2() + b.state.rot_kinetic_energy())
             .sum()
     }
@@ -501,7 +506,8 @@ impl<D: Space> Scene<D> {
     pub fn energies(&self) -> Vec<(&'static str, Real)> {
         let g = self.gravity().unwrap_or(D::V::zero());
         let (mut kt, mut kr, mut ep) = (0.0, 0.0, 0.0);
-        for b in self.bodies.iter().filter(|b| b.dynamic) {
+        // (clump members ride with their clump: the clump's mass and inertia count, not theirs)
+        for b in self.bodies.iter().filter(|b| b.dynamic && b.clump.is_none()) {
             kt += 0.5 * b.state.mass * self.fluctuation_velocity(b).norm2();
             kr += b.state.rot_kinetic_energy();
             ep -= b.state.mass * g.dot(&b.state.pos);

@@ -4,19 +4,99 @@
 
 use crate::contact::NarrowPhase;
 use crate::kinematics::Kinematics;
-use crate::math::{D2, D3};
+use crate::body::Body;
+use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
+use nalgebra::UnitComplex;
 use crate::shape::{ParticleVolume, Shape2, Shape3, ShapeSet};
 
 /// A dimension with its shapes and kinematics: what bodies, engines and scenes are generic over.
+/// The conversions to 3D (z = 0, rotations about z in 2D) serve the code written once in 3D
+/// terms (clump mass properties).
 pub trait Space: Kinematics {
     /// The shapes of this dimension.
     type Shape: ShapeSet<Self> + NarrowPhase<Self> + ParticleVolume;
+    /// A rotation as a 3D unit quaternion.
+    fn rot_to_quat(q: &Self::R) -> Quat;
+    /// A 3D unit quaternion as a rotation (in 2D: its angle about z).
+    fn quat_to_rot(q: &Quat) -> Self::R;
+    /// Principal moments as a 3-vector (2D: (0, 0, I_zz)).
+    fn moments_to3(a: &Self::A) -> Vec3;
+    /// A 3-vector of principal moments (2D: its z entry).
+    fn moments_from3(v: &Vec3) -> Self::A;
+    /// An angular velocity as a 3-vector (2D: (0, 0, ω)).
+    fn ang_to3(a: &Self::A) -> Vec3;
+    /// A 3D angular velocity (2D: its z entry).
+    fn ang_from3(v: &Vec3) -> Self::A;
+    /// The inside test of a particle's shape, for points of the 3D embedding (z = 0 in 2D);
+    /// always false for boundaries and clumps.
+    fn point_inside(b: &Body<Self>) -> Box<dyn Fn(&Vec3) -> bool + '_>;
 }
 
 impl Space for D3 {
     type Shape = Shape3;
+    fn rot_to_quat(q: &Quat) -> Quat {
+        *q
+    }
+    fn quat_to_rot(q: &Quat) -> Quat {
+        *q
+    }
+    fn moments_to3(a: &Vec3) -> Vec3 {
+        *a
+    }
+    fn moments_from3(v: &Vec3) -> Vec3 {
+        *v
+    }
+    fn ang_to3(a: &Vec3) -> Vec3 {
+        *a
+    }
+    fn ang_from3(v: &Vec3) -> Vec3 {
+        *v
+    }
+    fn point_inside(b: &Body<D3>) -> Box<dyn Fn(&Vec3) -> bool + '_> {
+        crate::utils::point_inside(b).unwrap_or_else(|| Box::new(|_| false))
+    }
 }
 
 impl Space for D2 {
     type Shape = Shape2;
+    fn rot_to_quat(q: &UnitComplex<Real>) -> Quat {
+        Quat::from_axis_angle(&Vec3::z_axis(), q.angle())
+    }
+    fn quat_to_rot(q: &Quat) -> UnitComplex<Real> {
+        UnitComplex::new(2.0 * q.k.atan2(q.w))
+    }
+    fn moments_to3(a: &Real) -> Vec3 {
+        Vec3::new(0.0, 0.0, *a)
+    }
+    fn moments_from3(v: &Vec3) -> Real {
+        v.z
+    }
+    fn ang_to3(a: &Real) -> Vec3 {
+        Vec3::new(0.0, 0.0, *a)
+    }
+    fn ang_from3(v: &Vec3) -> Real {
+        v.z
+    }
+    fn point_inside(b: &Body<D2>) -> Box<dyn Fn(&Vec3) -> bool + '_> {
+        let st = &b.state;
+        match &b.shape {
+            Shape2::Disk(s) => {
+                let (c, r2) = (st.pos, s.radius * s.radius);
+                Box::new(move |p: &Vec3| (Vec2::new(p.x, p.y) - c).norm_squared() <= r2)
+            }
+            Shape2::Superellipse(e) => {
+                let o = e.shape_origin(&st.pos, &st.ori);
+                let q = st.ori;
+                let [xp, xm, yp, ym] = e.rxy();
+                let k = 2.0 / e.eps();
+                Box::new(move |p: &Vec3| {
+                    let x = q.inverse() * (Vec2::new(p.x, p.y) - o);
+                    let rx = if x.x >= 0.0 { xp } else { xm };
+                    let ry = if x.y >= 0.0 { yp } else { ym };
+                    (x.x / rx).abs().powf(k) + (x.y / ry).abs().powf(k) <= 1.0
+                })
+            }
+            _ => Box::new(|_| false),
+        }
+    }
 }

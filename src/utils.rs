@@ -130,12 +130,45 @@ pub fn wall2(position: Real, axis: usize, sense: i32, mat: usize) -> Result<Body
     Ok(b)
 }
 
+/// The inside test of a 3D particle's shape for world points: spheres, superellipsoids and
+/// poly-superellipsoids (inside–outside function of Eqs. 6–8 ≤ 1), GJK particles and capsules
+/// (the kernel's distance to the point at most the margin); `None` for walls, facets and clumps.
+pub fn point_inside(b: &crate::body::Body<D3>) -> Option<Box<dyn Fn(&Vec3) -> bool + '_>> {
+    use crate::shape::Solid;
+    Some(match &b.shape {
+        Shape3::Sphere(s) => {
+            let (c, r2) = (b.state.pos, s.radius * s.radius);
+            Box::new(move |p: &Vec3| (p - c).norm_squared() <= r2)
+        }
+        Shape3::Superellipsoid(s) => {
+            let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
+            Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
+        }
+        Shape3::PolySuperellipsoid(s) => {
+            let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
+            Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
+        }
+        Shape3::GjkParticle(_) | Shape3::Capsule(_) => {
+            let pose = crate::contact::support::Pose::of(&b.shape, &b.state.pos, &b.state.ori);
+            let placed = crate::contact::support::Placed::with_pose(&b.shape, &b.state.pos, &pose)?;
+            let margin = b.shape.sweep_radius();
+            let set = crate::contact::gjk::GjkSettings { separation: margin, ..Default::default() };
+            Box::new(move |p: &Vec3| {
+                let o = crate::contact::gjk::gjk_distance(|n| placed.kernel_support(n), |_| *p, &Vec3::x(), &set);
+                o.status != crate::contact::gjk::GjkStatus::Separated && o.distance <= margin
+            })
+        }
+        Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) => return None,
+    })
+}
+
+
 /// Porosity of the box `[lo, hi]` by voxel sampling (SudoDEM's `utils.voxelPorosity`): the
 /// fraction of voxel centres inside no particle, with `resolution` voxels along the box's longest
 /// side. Spheres, superellipsoids and poly-superellipsoids (inside–outside function of Eqs. 6–8
 /// ≤ 1) and GJK particles (kernel and margin) count; walls and facets do not.
 pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) -> Result<Real, SimError> {
-    use crate::shape::{ShapeGeometry, Solid};
+    use crate::shape::ShapeGeometry;
     if !(1..=2000).contains(&resolution) {
         return Err(SimError::range("resolution", resolution, "must be in 1..=2000"));
     }
@@ -148,33 +181,7 @@ pub fn voxel_porosity(scene: &Scene<D3>, resolution: usize, lo: Vec3, hi: Vec3) 
     let step: [Real; 3] = std::array::from_fn(|i| ext[i] / n[i] as Real);
     let mut filled = vec![false; n[0] * n[1] * n[2]];
     for b in scene.bodies.iter().filter(|b| !b.erased) {
-        let inside: Box<dyn Fn(&Vec3) -> bool> = match &b.shape {
-            Shape3::Sphere(s) => {
-                let (c, r2) = (b.state.pos, s.radius * s.radius);
-                Box::new(move |p: &Vec3| (p - c).norm_squared() <= r2)
-            }
-            Shape3::Superellipsoid(s) => {
-                let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
-                Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
-            }
-            Shape3::PolySuperellipsoid(s) => {
-                let (o, q) = s.mass_properties().shape_pose(&b.state.pos, &b.state.ori);
-                Box::new(move |p: &Vec3| s.inside_outside(&q.inverse_transform_vector(&(p - o))) <= 1.0)
-            }
-            Shape3::GjkParticle(_) | Shape3::Capsule(_) => {
-                // Inside the swept kernel: the kernel's distance to the point is at most the margin.
-                let pose = crate::contact::support::Pose::of(&b.shape, &b.state.pos, &b.state.ori);
-                let placed = crate::contact::support::Placed::with_pose(&b.shape, &b.state.pos, &pose)
-                    .ok_or_else(|| SimError::Invalid("GJK particle without support map".into()))?;
-                let margin = b.shape.sweep_radius();
-                let set = crate::contact::gjk::GjkSettings { separation: margin, ..Default::default() };
-                Box::new(move |p: &Vec3| {
-                    let o = crate::contact::gjk::gjk_distance(|n| placed.kernel_support(n), |_| *p, &Vec3::x(), &set);
-                    o.status != crate::contact::gjk::GjkStatus::Separated && o.distance <= margin
-                })
-            }
-            Shape3::Wall(_) | Shape3::Facet(_) => continue,
-        };
+        let Some(inside) = point_inside(b) else { continue };
         let bb = b.shape.aabb(&b.state.pos, &b.state.ori);
         let range = |i: usize| -> (usize, usize) {
             let a = ((bb.min[i] - lo[i]) / step[i] - 0.5).ceil().max(0.0) as usize;

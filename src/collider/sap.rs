@@ -115,7 +115,7 @@ impl Default for InsertionSortCollider {
 /// May two bodies interact at all (mask overlap, one of them dynamic)?
 #[inline]
 fn may_collide<D: Space>(a: &Body<D>, b: &Body<D>) -> bool {
-    (a.mask & b.mask) != 0 && (a.dynamic || b.dynamic)
+    (a.mask & b.mask) != 0 && (a.dynamic || b.dynamic) && (a.clump.is_none() || a.clump != b.clump)
 }
 
 impl InsertionSortCollider {
@@ -266,10 +266,11 @@ impl InsertionSortCollider {
         let nb = bodies.len();
         // (the bodies' masks and dynamic flags in a compact array: the pair filter runs for
         // every overlapping pair)
-        let flags: Vec<(i32, bool)> = bodies.iter().map(|b| (b.mask, b.dynamic)).collect();
+        let flags: Vec<(i32, bool, u32)> =
+            bodies.iter().map(|b| (b.mask, b.dynamic, b.clump.unwrap_or(u32::MAX))).collect();
         let (wraps, pairs) = periodic::image_pairs(&st.finite, &st.lo, &st.hi, cell, |a, b| {
             let (fa, fb) = (flags[a as usize], flags[b as usize]);
-            (fa.0 & fb.0) != 0 && (fa.1 || fb.1)
+            (fa.0 & fb.0) != 0 && (fa.1 || fb.1) && (fa.2 == u32::MAX || fa.2 != fb.2)
         })?;
         st.wraps = wraps;
         st.h_ref = Some(cell.h);

@@ -37,7 +37,7 @@ pub enum PairAlgorithm {
 pub fn pair_algorithm(a: ContactClass, b: ContactClass) -> Option<PairAlgorithm> {
     use ContactClass::*;
     Some(match (a, b) {
-        (_, HalfSpace) => return None,
+        (_, HalfSpace) | (NoContact, _) | (_, NoContact) => return None,
         (HalfSpace, Ball) => PairAlgorithm::WallSphere,
         (HalfSpace, _) => PairAlgorithm::WallSupport,
         (Ball, Ball) => PairAlgorithm::SphereSphere,

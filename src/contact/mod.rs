@@ -220,7 +220,7 @@ impl NarrowPhase<D2> for Shape2 {
                     k.clamp(lo, hi)
                 }
             }
-            Shape2::Wall(_) | Shape2::Fwall(_) => 0.0,
+            Shape2::Wall(_) | Shape2::Fwall(_) | Shape2::Clump(_) => 0.0,
         };
         let h = 0.5 * (k(a, sa, p1) + k(b, sb, p2));
         (h, h)

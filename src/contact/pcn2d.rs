@@ -45,7 +45,7 @@ impl<'a> Placed2<'a> {
                 let [a, b] = f.vertices(&st.pos, &st.ori);
                 Some(Placed2::Segment(a, b))
             }
-            crate::shape::Shape2::Wall(_) => None,
+            crate::shape::Shape2::Wall(_) | crate::shape::Shape2::Clump(_) => None,
         }
     }
     /// World support point along the unit direction `n`.

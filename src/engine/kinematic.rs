@@ -456,7 +456,7 @@ impl KinematicEngine {
             Motion::Gravity { gravity, mask } => {
                 finite3(gravity, "gravity", class)?;
                 let g = D::V::from_slice(&gravity[..D::N]);
-                for b in ctx.bodies.iter().filter(|b| b.dynamic && in_mask(*mask, b.mask)) {
+                for b in ctx.bodies.iter().filter(|b| b.dynamic && b.clump.is_none() && in_mask(*mask, b.mask)) {
                     ctx.forces.add_force(b.id, g * b.state.mass, false);
                 }
             }
@@ -470,7 +470,7 @@ impl KinematicEngine {
                     }
                 };
                 let pc = ctx.bodies[c].state.pos;
-                for b in ctx.bodies.iter().filter(|b| b.dynamic && b.id != c && in_mask(*mask, b.mask)) {
+                for b in ctx.bodies.iter().filter(|b| b.dynamic && b.clump.is_none() && b.id != c && in_mask(*mask, b.mask)) {
                     let d = pc - b.state.pos;
                     let r2 = d.norm2();
                     if r2 == 0.0 {
@@ -495,7 +495,7 @@ impl KinematicEngine {
                 }
                 let u = u * (1.0 / u.norm());
                 let p = D::V::from_slice(&axis_point[..D::N]);
-                for b in ctx.bodies.iter().filter(|b| b.dynamic && in_mask(*mask, b.mask)) {
+                for b in ctx.bodies.iter().filter(|b| b.dynamic && b.clump.is_none() && in_mask(*mask, b.mask)) {
                     let r = b.state.pos - p;
                     let perp = r - u * r.dot(&u);
                     let d = perp.norm();

@@ -44,6 +44,8 @@ pub struct StepContext<'a, D: Space> {
     pub energy: &'a mut EnergyTracker,
     /// The periodic cell, in a periodic scene.
     pub cell: Option<&'a mut crate::cell::Cell>,
+    /// Ids of the clump bodies.
+    pub clumps: &'a [u32],
     /// Time step.
     pub dt: Real,
     /// Step number.

@@ -83,11 +83,16 @@ impl NewtonIntegrator {
                 scene.energy.vel_grad_work -= cell_work(scene.bodies, scene.interactions, c, homo.is_some()) * dt;
             }
         }
+        // Clumps: the members' forces and torques about the clump's centre, summed in order.
+        crate::clump::gather_forces(scene.bodies, scene.clumps, &mut scene.forces.fb);
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
         let vmax2 = parallel::for_each_mut_max(&mut *scene.bodies, threshold, |b, body| {
             let st = &mut body.state;
+            if body.clump.is_some() {
+                return 0.0; // moved with its clump (below)
+            }
             if !body.dynamic {
                 st.pos += st.vel * dt;
                 st.ori = D::integrate_rotation(&st.ori, &st.ang_vel, dt);
@@ -156,6 +161,7 @@ impl NewtonIntegrator {
             )));
         }
         self.max_velocity_sq = vmax2;
+        crate::clump::update_members(scene.bodies, scene.clumps);
         if let (Some(c), Some((e, _, _))) = (scene.cell.as_deref_mut(), homo) {
             c.integrate(e);
         } else if let Some(c) = scene.cell.as_deref_mut() {
@@ -175,7 +181,7 @@ impl NewtonIntegrator {
             let mut e = 0.0;
             for (body, (v0, w0)) in scene.bodies.iter().zip(&before) {
                 let st = &body.state;
-                if !body.dynamic || !st.is_damped {
+                if !body.dynamic || !st.is_damped || body.clump.is_some() {
                     continue;
                 }
                 let (f, t) = scene.forces.fb[body.id];

@@ -152,6 +152,7 @@ impl PyBody {
             crate::shape::ShapeKind::Superellipse => {
                 Py::new(py, super::superellipse::PySuperellipse { body: owner })?.into_any()
             }
+            crate::shape::ShapeKind::Clump => Py::new(py, super::clump::PyClump { body: owner })?.into_any(),
         })
     }
     /// Material id in `O.materials`.

@@ -3,6 +3,7 @@
 pub mod body;
 mod capsule;
 pub mod cell;
+pub mod clump;
 pub mod compression;
 pub mod constructors;
 pub mod containers;
@@ -140,6 +141,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<peri_triax::PyPeriTriaxController>()?;
     m.add_class::<peri_triax::PyPeriIsoCompressor>()?;
     m.add_class::<peri3d::PyPeri3dController>()?;
+    m.add_class::<clump::PyClump>()?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;

@@ -107,6 +107,7 @@ macro_rules! cached_solid {
 }
 
 mod capsule;
+mod clump;
 mod cone;
 mod cuboid;
 mod cylinder;
@@ -123,6 +124,7 @@ pub mod traits;
 mod wall;
 
 pub use capsule::{Capsule, CapsuleSpec};
+pub use clump::Clump;
 pub use cone::Cone;
 pub use cuboid::Cuboid;
 pub use cylinder::Cylinder;
@@ -202,6 +204,8 @@ shape_kinds! {
     Superellipse => "Superellipse", "Bo1_Superellipse_Aabb", boundary: false;
     /// A finite segment wall (2D boundary; SudoDEM2D's `Fwall`).
     Fwall => "Fwall", "Bo1_Fwall_Aabb", boundary: true;
+    /// A clump (3D and 2D): the rigid union of its member bodies; no geometry of its own.
+    Clump => "Clump", "(none: clumps are not bounded)", boundary: false;
 }
 
 impl ShapeKind {
@@ -225,6 +229,12 @@ pub trait ShapeSet<D: Dim>:
 {
     /// The wall, for wall shapes.
     fn as_wall(&self) -> Option<&Wall>;
+    /// The clump, for clump shapes.
+    fn as_clump(&self) -> Option<&Clump<D>>;
+    /// A clump shape.
+    fn from_clump(c: Clump<D>) -> Self;
+    /// The clump, for clump shapes (mutable).
+    fn as_clump_mut(&mut self) -> Option<&mut Clump<D>>;
     /// Shape colour (RGB in 0..1).
     fn color(&self) -> [Real; 3];
     /// Set the shape colour.
@@ -283,6 +293,21 @@ macro_rules! shapes {
                     _ => None,
                 }
             }
+            fn as_clump(&self) -> Option<&Clump<$dim>> {
+                match self {
+                    $enum::Clump(c) => Some(c),
+                    _ => None,
+                }
+            }
+            fn from_clump(c: Clump<$dim>) -> Self {
+                $enum::Clump(Box::new(c))
+            }
+            fn as_clump_mut(&mut self) -> Option<&mut Clump<$dim>> {
+                match self {
+                    $enum::Clump(c) => Some(c),
+                    _ => None,
+                }
+            }
             fn color(&self) -> [Real; 3] {
                 match self { $($enum::$var(s) => s.color,)* }
             }
@@ -316,6 +341,8 @@ shapes! {
         Facet(Facet) boxed 1,
         /// Capsule (a segment swept by a ball).
         Capsule(Capsule) boxed 1,
+        /// Clump: the rigid union of member bodies.
+        Clump(Clump<D3>) boxed 1,
     }
 }
 
@@ -330,10 +357,12 @@ shapes! {
         Superellipse(Superellipse) boxed 1,
         /// Finite segment wall (a fixed boundary).
         Fwall(Fwall),
+        /// Clump: the rigid union of member bodies.
+        Clump(Clump<D2>) boxed 1,
     }
 }
 
-/// Dispatch over the 3D convex shapes (walls have no support map and no volume).
+/// Dispatch over the 3D convex shapes (walls and clumps have no support map and no volume).
 macro_rules! convex3 {
     ($self:expr, $s:ident => $e:expr, wall => $w:expr) => {
         match $self {
@@ -343,7 +372,7 @@ macro_rules! convex3 {
             Shape3::GjkParticle($s) => $e,
             Shape3::Facet($s) => $e,
             Shape3::Capsule($s) => $e,
-            Shape3::Wall(_) => $w,
+            Shape3::Wall(_) | Shape3::Clump(_) => $w,
         }
     };
 }
@@ -365,6 +394,7 @@ impl Shape2 {
             Shape2::Superellipse(s) => Ok(Shape2::from(s.scaled(k)?)),
             Shape2::Wall(_) => Err(not_scalable(ShapeKind::Wall)),
             Shape2::Fwall(_) => Err(not_scalable(ShapeKind::Fwall)),
+            Shape2::Clump(_) => Err(not_scalable(ShapeKind::Clump)),
         }
     }
 }
@@ -383,6 +413,7 @@ impl Shape3 {
             Shape3::Capsule(s) => Shape3::from(s.scaled(k)?),
             Shape3::Wall(_) => return Err(not_scalable(ShapeKind::Wall)),
             Shape3::Facet(_) => return Err(not_scalable(ShapeKind::Facet)),
+            Shape3::Clump(_) => return Err(not_scalable(ShapeKind::Clump)),
         })
     }
     /// Mass properties (density 1, shape frame) of the shapes that have them beyond a sphere's
@@ -444,7 +475,7 @@ impl ParticleVolume for Shape2 {
             Shape2::Disk(s) => s.area(),
             Shape2::Wall(_) => 0.0,
             Shape2::Superellipse(s) => s.area(),
-            Shape2::Fwall(_) => 0.0,
+            Shape2::Fwall(_) | Shape2::Clump(_) => 0.0,
         }
     }
 }

@@ -29,6 +29,8 @@ pub enum ContactClass {
     /// A kernel swept by a sphere, possibly with edges and flat faces (GJK particles, capsules,
     /// facets): GJK on the kernels with EPA when they overlap (Section 5, Eq. 30).
     SweptKernel,
+    /// No geometry (a clump: its members take the contacts).
+    NoContact,
 }
 
 /// Geometry every shape of dimension `D` gives the engine.

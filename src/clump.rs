@@ -1,0 +1,352 @@
+//! Clumps (SudoDEM/YADE's `O.bodies.appendClumped`, `O.bodies.clump`): rigid unions of member
+//! bodies of any prime shape.
+//!
+//! **Mass properties** of the union, overlaps counted once:
+//! - members that do not overlap (spheres and disks tested exactly, other shapes by their
+//!   bounding spheres): the sum of the members' exact properties (parallel-axis theorem), exact to
+//!   round-off;
+//! - overlapping members: a quadrature. Along lines parallel to x through the midpoints of a
+//!   regular grid over the union's (y, z) extent (y in 2D) each member's chord is found — in
+//!   closed form for spheres and disks, by bisection of the shape's inside test for the others —
+//!   and the union of the chords integrated exactly for 1, x, x² (a point inside several members
+//!   takes the density of the first). The grid has `discretization` lines along the smallest
+//!   extent (60 when 0 is given): the error comes from the silhouette (the chord's square-root
+//!   edge) and falls roughly as h^1.5; two overlapping spheres (tests/clump.rs): mass within
+//!   6e-4 and principal moments within 1.3e-3 at 60 lines, 6e-6 and 4e-5 at 200.
+//!
+//! **Motion.** The clump body (shape [`crate::shape::Clump`]) sits at the union's mass centre
+//! with its principal axes; it is integrated as one rigid aspherical body from the sum of its
+//! members' forces and of their torques about its centre (in member order: deterministic). Its
+//! members are not integrated: after each step they take their poses in the clump frame and the
+//! rigid-body velocity v + ω × r. Members of one clump never interact.
+
+use crate::body::{Body, BodyId};
+use crate::error::SimError;
+use crate::math::{Linear, Quat, Real, Vec3};
+use crate::scene::Scene;
+use crate::shape::{Clump, ShapeGeometry, ShapeKind, ShapeSet};
+use crate::space::Space;
+use nalgebra::{Matrix3, SymmetricEigen, UnitQuaternion};
+
+/// Lines along the smallest extent of the quadrature when the caller gives 0.
+pub const DEFAULT_DISCRETIZATION: usize = 60;
+
+/// A member as the mass computation sees it, embedded in 3D (z = 0 in 2D).
+pub struct MemberMass<'a> {
+    /// Mass.
+    pub mass: Real,
+    /// Mass centre.
+    pub centre: Vec3,
+    /// Inertia tensor about the mass centre (world axes; in 2D only the zz entry is meaningful).
+    pub inertia: Matrix3<Real>,
+    /// Ball enclosing the member: centre and radius.
+    pub ball: (Vec3, Real),
+    /// A sphere or disk: its exact chord along x.
+    pub is_ball: bool,
+    /// World box.
+    pub lo: Vec3,
+    /// World box.
+    pub hi: Vec3,
+    /// Point inside test.
+    pub inside: Box<dyn Fn(&Vec3) -> bool + 'a>,
+    /// Density (mass over volume, area in 2D).
+    pub density: Real,
+}
+
+/// Mass, mass centre and inertia tensor (about the centre, world axes) of a union.
+#[derive(Clone, Debug)]
+pub struct UnionMass {
+    /// Mass.
+    pub mass: Real,
+    /// Mass centre.
+    pub centre: Vec3,
+    /// Inertia tensor about the centre.
+    pub inertia: Matrix3<Real>,
+    /// Whether the members overlapped (the quadrature was used).
+    pub overlapping: bool,
+}
+
+fn parallel_axis(m: Real, d: &Vec3) -> Matrix3<Real> {
+    (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
+}
+
+/// The chord of member `m` on the line (·, y, z): its x-interval, if the line meets it.
+fn chord(m: &MemberMass<'_>, y: Real, z: Real, dim: usize) -> Option<(Real, Real)> {
+    if m.is_ball {
+        let (c, r) = m.ball;
+        let d2 = (y - c.y).powi(2) + if dim == 3 { (z - c.z).powi(2) } else { 0.0 };
+        let h2 = r * r - d2;
+        return (h2 > 0.0).then(|| (c.x - h2.sqrt(), c.x + h2.sqrt()));
+    }
+    if y < m.lo.y || y > m.hi.y || (dim == 3 && (z < m.lo.z || z > m.hi.z)) {
+        return None;
+    }
+    let p = |x: Real| Vec3::new(x, y, z);
+    let (a, b) = (m.lo.x, m.hi.x);
+    // an inside point (convex members: the chord is one interval)
+    const SCAN: usize = 48;
+    let xin = (0..SCAN).map(|k| a + (b - a) * (k as Real + 0.5) / SCAN as Real).find(|&x| (m.inside)(&p(x)))?;
+    let bisect = |mut i: Real, mut o: Real| {
+        for _ in 0..52 {
+            let mid = 0.5 * (i + o);
+            if (m.inside)(&p(mid)) {
+                i = mid;
+            } else {
+                o = mid;
+            }
+        }
+        0.5 * (i + o)
+    };
+    Some((bisect(xin, a - 1e-12 * (b - a)), bisect(xin, b + 1e-12 * (b - a))))
+}
+
+/// Mass properties of the union of `members` (module docs); `dim` is 2 or 3.
+pub fn union_mass(members: &[MemberMass<'_>], discretization: usize, dim: usize) -> UnionMass {
+    let overlapping = members.iter().enumerate().any(|(i, a)| {
+        members[i + 1..].iter().any(|b| (a.ball.0 - b.ball.0).norm() < a.ball.1 + b.ball.1)
+    });
+    if !overlapping {
+        let mass: Real = members.iter().map(|m| m.mass).sum();
+        let centre = members.iter().map(|m| m.centre * m.mass).sum::<Vec3>() / mass;
+        let inertia = members.iter().map(|m| m.inertia + parallel_axis(m.mass, &(m.centre - centre))).sum();
+        return UnionMass { mass, centre, inertia, overlapping };
+    }
+    let lo = members.iter().fold(Vec3::repeat(Real::INFINITY), |a, m| a.inf(&m.lo));
+    let hi = members.iter().fold(Vec3::repeat(Real::NEG_INFINITY), |a, m| a.sup(&m.hi));
+    let ext = hi - lo;
+    let n = if discretization > 0 { discretization } else { DEFAULT_DISCRETIZATION };
+    let smallest = if dim == 3 { ext.y.min(ext.z) } else { ext.y };
+    let h = smallest / n as Real;
+    let ny = ((ext.y / h).ceil() as usize).max(1);
+    let nz = if dim == 3 { ((ext.z / h).ceil() as usize).max(1) } else { 1 };
+    let (hy, hz) = (ext.y / ny as Real, if dim == 3 { ext.z / nz as Real } else { 1.0 });
+    // ∫ρ, ∫ρx, ∫ρ x xᵀ
+    let (mut m0, mut m1, mut m2) = (0.0, Vec3::zeros(), Matrix3::zeros());
+    let mut covered: Vec<(Real, Real)> = vec![];
+    for j in 0..ny {
+        let y = lo.y + (j as Real + 0.5) * hy;
+        for k in 0..nz {
+            let z = if dim == 3 { lo.z + (k as Real + 0.5) * hz } else { 0.0 };
+            let w = hy * hz;
+            covered.clear();
+            for m in members {
+                let Some((a, b)) = chord(m, y, z, dim) else { continue };
+                // the parts of [a, b] no earlier member covers
+                let mut parts = vec![(a, b)];
+                for &(ca, cb) in &covered {
+                    parts = parts
+                        .into_iter()
+                        .flat_map(|(pa, pb)| {
+                            let mut o = vec![];
+                            if pa < ca.min(pb) {
+                                o.push((pa, ca.min(pb)));
+                            }
+                            if pb > cb.max(pa) {
+                                o.push((cb.max(pa), pb));
+                            }
+                            o
+                        })
+                        .collect();
+                }
+                for (pa, pb) in parts {
+                    let rw = m.density * w;
+                    let (i0, i1, i2) = (pb - pa, 0.5 * (pb * pb - pa * pa), (pb.powi(3) - pa.powi(3)) / 3.0);
+                    m0 += rw * i0;
+                    m1 += Vec3::new(i1, y * i0, z * i0) * rw;
+                    let (xx, yy, zz) = (i2, y * y * i0, z * z * i0);
+                    let (xy, xz, yz) = (y * i1, z * i1, y * z * i0);
+                    m2 += Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) * rw;
+                }
+                covered.push((a, b));
+            }
+        }
+    }
+    let centre = m1 / m0;
+    let jc = m2 - centre * centre.transpose() * m0;
+    let inertia = Matrix3::identity() * jc.trace() - jc;
+    UnionMass { mass: m0, centre, inertia, overlapping }
+}
+
+/// The principal frame of an inertia tensor: moments and the rotation principal → world (a
+/// proper rotation).
+pub fn principal(inertia: &Matrix3<Real>) -> (Vec3, Quat) {
+    let e = SymmetricEigen::new(*inertia);
+    let mut r = e.eigenvectors;
+    if r.determinant() < 0.0 {
+        let c = -r.column(2);
+        r.set_column(2, &c);
+    }
+    let q = UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(r));
+    (e.eigenvalues, q)
+}
+
+impl<D: Space> Scene<D> {
+    /// `O.bodies.clump(ids)` / `appendClumped`: make the bodies `ids` one rigid clump (module
+    /// docs) with `discretization` lines of the overlap quadrature (0: the default); returns the
+    /// clump's id. The clump moves with the members' momentum and angular momentum.
+    pub fn clump_bodies(&mut self, ids: &[usize], discretization: usize) -> Result<BodyId, SimError> {
+        if ids.is_empty() {
+            return Err(SimError::Invalid("a clump needs at least one member".into()));
+        }
+        for (k, &id) in ids.iter().enumerate() {
+            let Some(b) = self.bodies.get(id) else {
+                return Err(SimError::range("id", id, &format!("must be a body id (0..{})", self.bodies.len())));
+            };
+            if ids[..k].contains(&id) {
+                return Err(SimError::Invalid(format!("body #{id} is listed twice for the clump")));
+            }
+            if b.erased {
+                return Err(SimError::Invalid(format!("body #{id} is erased: it cannot join a clump")));
+            }
+            if let Some(c) = b.clump {
+                return Err(SimError::Invalid(format!("body #{id} is already a member of clump #{c}")));
+            }
+            let kind = b.shape.kind();
+            if kind.is_boundary() || kind == ShapeKind::Clump {
+                return Err(SimError::Invalid(format!(
+                    "body #{id} is a {}: clumps are made of particles (spheres, superellipsoids, poly-superellipsoids, GJK particles, capsules; disks and superellipses in 2D)",
+                    kind.name()
+                )));
+            }
+            if !b.dynamic || !(b.state.mass > 0.0) {
+                return Err(SimError::Invalid(format!(
+                    "body #{id} is not dynamic or has no mass: a clump's members must be free particles"
+                )));
+            }
+        }
+        let dim = D::N;
+        let members: Vec<MemberMass<'_>> = ids
+            .iter()
+            .map(|&id| {
+                let b = &self.bodies[id];
+                let st = &b.state;
+                let q = D::rot_to_quat(&st.ori);
+                let r = q.to_rotation_matrix();
+                let moments = D::moments_to3(&st.inertia);
+                let inertia = r.matrix() * Matrix3::from_diagonal(&moments) * r.matrix().transpose();
+                let bb = b.shape.aabb(&st.pos, &st.ori);
+                let (mut lo, mut hi) = (Vec3::zeros(), Vec3::zeros());
+                for k in 0..dim {
+                    lo[k] = bb.min.get(k);
+                    hi[k] = bb.max.get(k);
+                }
+                let centre = crate::cell::to3(&st.pos);
+                let radius = b.shape.bounding_radius().unwrap_or(0.0);
+                let volume = crate::shape::ParticleVolume::particle_volume(&b.shape);
+                MemberMass {
+                    mass: st.mass,
+                    centre,
+                    inertia,
+                    ball: (centre, radius),
+                    is_ball: matches!(b.shape.kind(), ShapeKind::Sphere | ShapeKind::Disk),
+                    lo,
+                    hi,
+                    inside: D::point_inside(b),
+                    density: st.mass / volume,
+                }
+            })
+            .collect();
+        let u = union_mass(&members, discretization, dim);
+        drop(members);
+        if !(u.mass > 0.0 && u.centre.iter().all(|x| x.is_finite())) {
+            return Err(SimError::Invalid("the clump's mass could not be computed (no member volume found)".into()));
+        }
+        let (moments, q) = if dim == 3 {
+            principal(&u.inertia)
+        } else {
+            (Vec3::new(0.0, 0.0, u.inertia[(2, 2)]), Quat::identity())
+        };
+        // momentum and angular momentum of the members
+        let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
+        for &id in ids {
+            let st = &self.bodies[id].state;
+            let v = crate::cell::to3(&st.vel);
+            let d = crate::cell::to3(&st.pos) - u.centre;
+            p += v * st.mass;
+            let qm = D::rot_to_quat(&st.ori);
+            let w = D::ang_to3(&st.ang_vel);
+            let wl = qm.inverse_transform_vector(&w);
+            l += d.cross(&v) * st.mass + qm.transform_vector(&wl.component_mul(&D::moments_to3(&st.inertia)));
+        }
+        let v = p / u.mass;
+        let wl = q.inverse_transform_vector(&l);
+        let w = q.transform_vector(&Vec3::from_fn(|k, _| if moments[k] > 0.0 { wl[k] / moments[k] } else { 0.0 }));
+        let ori = D::quat_to_rot(&q);
+        let pos: D::V = crate::cell::from3(&u.centre);
+        let mut shape = Clump::<D>::default();
+        for &id in ids {
+            let st = &self.bodies[id].state;
+            shape.members.push(id as u32);
+            shape.rel_pos.push(D::inv_rotate(&ori, &(st.pos - pos)));
+            shape.rel_ori.push(D::quat_to_rot(&(q.inverse() * D::rot_to_quat(&st.ori))));
+        }
+        let first = &self.bodies[ids[0]];
+        let state = crate::state::State::<D> {
+            pos,
+            ori,
+            vel: crate::cell::from3(&v),
+            ang_vel: D::ang_from3(&w),
+            mass: u.mass,
+            inertia: D::moments_from3(&moments),
+            ref_pos: pos,
+            ref_ori: ori,
+            ..Default::default()
+        };
+        let mut body = Body::new(D::Shape::from_clump(shape), first.material, state);
+        body.bounded = false;
+        body.aspherical = dim == 3;
+        body.mask = first.mask;
+        let cid = self.add_body(body)?;
+        for &id in ids {
+            self.bodies[id].clump = Some(cid.0 as u32);
+            for &other in ids {
+                if other != id {
+                    self.interactions.erase(id as u32, other as u32);
+                }
+            }
+        }
+        self.clumps.push(cid.0 as u32);
+        update_members(&mut self.bodies, &self.clumps);
+        self.bodies_version += 1;
+        Ok(cid)
+    }
+}
+
+/// Sum the members' forces and torques (about the clump's centre) into each clump's entry, in
+/// member order.
+pub fn gather_forces<D: Space>(bodies: &[Body<D>], clumps: &[u32], fb: &mut [(D::V, D::A)]) {
+    for &c in clumps {
+        let cb = &bodies[c as usize];
+        let Some(cl) = cb.shape.as_clump() else { continue };
+        let (mut f, mut t) = (D::V::zero(), D::A::zero());
+        for &m in &cl.members {
+            let (fm, tm) = fb[m as usize];
+            f += fm;
+            t += tm + D::cross(&(bodies[m as usize].state.pos - cb.state.pos), &fm);
+        }
+        fb[c as usize].0 += f;
+        fb[c as usize].1 += t;
+    }
+}
+
+/// Place the members of every clump at their poses in its frame, with the rigid-body velocity.
+pub fn update_members<D: Space>(bodies: &mut [Body<D>], clumps: &[u32]) {
+    for &c in clumps {
+        let (pos, ori, vel, w, members) = {
+            let cb = &bodies[c as usize];
+            let Some(cl) = cb.shape.as_clump() else { continue };
+            let st = &cb.state;
+            let m: Vec<(u32, D::V, D::R)> =
+                cl.members.iter().zip(&cl.rel_pos).zip(&cl.rel_ori).map(|((&m, p), o)| (m, *p, *o)).collect();
+            (st.pos, st.ori, st.vel, st.ang_vel, m)
+        };
+        for (m, rp, ro) in members {
+            let st = &mut bodies[m as usize].state;
+            let r = D::rotate(&ori, &rp);
+            st.pos = pos + r;
+            st.ori = D::quat_to_rot(&(D::rot_to_quat(&ori) * D::rot_to_quat(&ro)));
+            st.vel = vel + D::ang_cross(&w, &r);
+            st.ang_vel = w;
+        }
+    }
+}
