@@ -197,6 +197,21 @@ impl<D: Space> Scene<D> {
         if b.erased {
             return Err(SimError::Invalid(format!("body #{id} is already erased")));
         }
+        if let Some(c) = b.clump {
+            return Err(SimError::Invalid(format!(
+                "body #{id} is a member of clump #{c}: erase the clump (its members go with it)"
+            )));
+        }
+        if let Some(cl) = crate::shape::ShapeSet::as_clump(&b.shape) {
+            // a clump goes with its members
+            let members = cl.members.clone();
+            for m in members {
+                self.bodies[m as usize].clump = None;
+                self.erase_body(BodyId(m as usize))?;
+            }
+            self.clumps.retain(|&c| c as usize != id);
+        }
+        let b = &mut self.bodies[id];
         b.erased = true;
         b.bounded = false;
         b.dynamic = false;

@@ -167,8 +167,11 @@ def avgNumInteractions(cutoff=0.0, skipFree=False, considerClumps=False):
     particles; walls and facets are not particles). ``skipFree=True``: the mechanical coordination
     number ``(2C − N1)/(N − N0 − N1)`` (Thornton 2000) without the particles of 0 or 1 contact.
     ``cutoff`` in [0, 0.5): only particles whose centre is inside the particles' box shrunk by that
-    fraction on each side. ``considerClumps`` is accepted (no clumps yet). 0 without particles."""
-    z = _core._coordination(3, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree))
+    fraction on each side. ``considerClumps=True``: a clump counts as one particle (at its mass
+    centre) and the contacts between two clumps' members count once; else every member is a
+    particle. 0 without particles."""
+    z = _core._coordination(3, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree),
+                            _a.boolean("considerClumps", considerClumps))
     return 0.0 if z is None else z
 
 

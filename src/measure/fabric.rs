@@ -6,6 +6,7 @@ use super::Tensor;
 use crate::body::Body;
 use crate::math::{Linear, Real};
 use crate::scene::Scene;
+use crate::shape::ShapeGeometry;
 use crate::space::Space;
 
 /// Fabric tensors of the particle–particle contact normals: `F = (1/N_c) Σ n⊗n` (trace 1), and
@@ -49,16 +50,42 @@ pub fn fabric_tensors<D: Space>(scene: &Scene<D>, threshold: Option<Real>) -> Op
 /// centre lies inside the particles' box shrunk by `cutoff` of its size on every side (away from
 /// the boundaries), counting the contacts among them. `None` without particles.
 pub fn coordination_number<D: Space>(scene: &Scene<D>, cutoff: Real, skip_free: bool) -> Option<Real> {
+    coordination_number_of(scene, cutoff, skip_free, false)
+}
+
+/// [`coordination_number`]; with `consider_clumps` a clump counts as one particle (at its mass
+/// centre) and the contacts between the members of two clumps (or of a clump and a particle)
+/// count once.
+pub fn coordination_number_of<D: Space>(
+    scene: &Scene<D>,
+    cutoff: Real,
+    skip_free: bool,
+    consider_clumps: bool,
+) -> Option<Real> {
+    // the unit a particle counts for: itself, or its clump
+    let unit = |b: &Body<D>| -> usize {
+        match b.clump {
+            Some(c) if consider_clumps => c as usize,
+            _ => b.id,
+        }
+    };
+    let is_unit = |b: &Body<D>| {
+        if consider_clumps && b.shape.kind() == crate::shape::ShapeKind::Clump {
+            !b.erased
+        } else {
+            is_particle(b) && !(consider_clumps && b.clump.is_some())
+        }
+    };
     let mut lo = [Real::INFINITY; 3];
     let mut hi = [Real::NEG_INFINITY; 3];
-    for b in scene.bodies.iter().filter(|b| is_particle(b)) {
+    for b in scene.bodies.iter().filter(|b| is_unit(b)) {
         for i in 0..D::N {
             lo[i] = lo[i].min(b.state.pos.get(i));
             hi[i] = hi[i].max(b.state.pos.get(i));
         }
     }
     let inside = |b: &Body<D>| {
-        is_particle(b)
+        is_unit(b)
             && (0..D::N).all(|i| {
                 let m = cutoff * (hi[i] - lo[i]);
                 b.state.pos.get(i) >= lo[i] + m && b.state.pos.get(i) <= hi[i] - m
@@ -66,12 +93,16 @@ pub fn coordination_number<D: Space>(scene: &Scene<D>, cutoff: Real, skip_free: 
     };
     let mut count = vec![0usize; scene.bodies.len()];
     let mut c = 0usize;
+    let mut seen: rustc_hash::FxHashSet<(usize, usize)> = Default::default();
     for i in scene.interactions.list.iter().filter(|i| i.is_real()) {
-        let (b1, b2) = (&scene.bodies[i.id1 as usize], &scene.bodies[i.id2 as usize]);
-        if inside(b1) && inside(b2) {
+        let (u1, u2) = (unit(&scene.bodies[i.id1 as usize]), unit(&scene.bodies[i.id2 as usize]));
+        if u1 == u2 || !is_particle(&scene.bodies[i.id1 as usize]) || !is_particle(&scene.bodies[i.id2 as usize]) {
+            continue;
+        }
+        if inside(&scene.bodies[u1]) && inside(&scene.bodies[u2]) && seen.insert((u1.min(u2), u1.max(u2))) {
             c += 1;
-            count[i.id1 as usize] += 1;
-            count[i.id2 as usize] += 1;
+            count[u1] += 1;
+            count[u2] += 1;
         }
     }
     let ids: Vec<usize> = scene.bodies.iter().filter(|b| inside(b)).map(|b| b.id).collect();

@@ -28,7 +28,7 @@ pub mod resultants;
 pub mod stress;
 
 pub use contacts::{contact_rows, ContactRow};
-pub use fabric::{coordination_number, fabric_tensors};
+pub use fabric::{coordination_number, coordination_number_of, fabric_tensors};
 pub use grow::{grow_body, grow_particles};
 pub use psd::{psd, Psd};
 pub use resultants::{angular_momentum, forces_on_plane, momentum, sum_forces, sum_torques};
@@ -46,7 +46,7 @@ pub type Tensor = [[Real; 3]; 3];
 
 /// A particle: not a boundary (wall, facet), not erased.
 pub(crate) fn is_particle<D: Space>(b: &Body<D>) -> bool {
-    !b.erased && !b.shape.kind().is_boundary()
+    !b.erased && !b.shape.kind().is_boundary() && b.shape.kind() != crate::shape::ShapeKind::Clump
 }
 
 /// `t += s · a ⊗ b` on the `D::N × D::N` block (`t_ij += s a_i b_j`).

@@ -238,30 +238,34 @@ impl PyBody {
         let v = super::values::arg_bool(v, "Body.aspherical")?;
         body_do!(self, py, b, D => { b.aspherical = v; Ok(()) })
     }
-    /// Always False (clumps are not implemented yet).
+    /// Whether the body is a clump (its shape is a `Clump`).
     #[getter]
     #[pyo3(name = "isClump")]
-    fn is_clump(&self) -> bool {
-        false
+    fn is_clump(&self, py: Python<'_>) -> PyResult<bool> {
+        body_do!(self, py, b, D => Ok::<_, PyErr>(b.shape.kind() == crate::shape::ShapeKind::Clump))
     }
-    /// Always False (clumps are not implemented yet).
+    /// Whether the body is a member of a clump.
     #[getter]
     #[pyo3(name = "isClumpMember")]
-    fn is_clump_member(&self) -> bool {
-        false
+    fn is_clump_member(&self, py: Python<'_>) -> PyResult<bool> {
+        body_do!(self, py, b, D => Ok::<_, PyErr>(b.clump.is_some()))
     }
-    /// Always True (clumps are not implemented yet).
+    /// Neither a clump nor a clump member.
     #[getter]
     #[pyo3(name = "isStandalone")]
-    fn is_standalone(&self) -> bool {
-        true
+    fn is_standalone(&self, py: Python<'_>) -> PyResult<bool> {
+        Ok(!self.is_clump(py)? && !self.is_clump_member(py)?)
     }
-    /// Id of the clump this body belongs to: -1 (SudoDEM's `Body.ID_NONE`); clumps are not
-    /// available yet, every body is standalone.
+    /// Id of the clump this body belongs to; -1 (SudoDEM's `Body.ID_NONE`) for a standalone body;
+    /// a clump's own id for a clump (as YADE).
     #[getter]
     #[pyo3(name = "clumpId")]
-    fn clump_id(&self) -> i64 {
-        -1
+    fn clump_id(&self, py: Python<'_>) -> PyResult<i64> {
+        body_do!(self, py, b, D => Ok::<_, PyErr>(match b.clump {
+            Some(c) => c as i64,
+            None if b.shape.kind() == crate::shape::ShapeKind::Clump => b.id as i64,
+            None => -1,
+        }))
     }
     /// The real interactions (touching contacts) of this body, as `Interaction` objects
     /// (`i.id1`, `i.id2`, `i.geom`, `i.phys`), as SudoDEM's `Body.intrs()`.

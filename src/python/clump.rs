@@ -41,3 +41,70 @@ impl PyClump {
         Ok(format!("<Clump of {} members>", self.members(py)?.len()))
     }
 }
+
+fn disc_arg(v: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
+    match v {
+        None => Ok(0),
+        Some(v) => Ok(super::values::arg_int(v, "discretization", 0, 100_000)? as usize),
+    }
+}
+
+#[pymethods]
+impl super::containers::BodyContainer {
+    /// `O.bodies.appendClumped(bodies, discretization=0)`: append the bodies and make them one
+    /// rigid clump; returns `(clumpId, [memberIds])`. Mass, mass centre and inertia are those of
+    /// the union with overlaps counted once (`discretization`: lines of the overlap quadrature
+    /// along the smallest extent, 0 = 60; without overlaps the members' exact properties are
+    /// summed). The clump moves with the members' momentum and angular momentum.
+    #[pyo3(name = "appendClumped", signature = (bodies, discretization = None))]
+    fn append_clumped(
+        &self,
+        py: Python<'_>,
+        bodies: &Bound<'_, PyAny>,
+        discretization: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<(usize, Vec<usize>)> {
+        let disc = disc_arg(discretization)?;
+        if bodies.cast::<PyBody>().is_ok() {
+            return Err(PyTypeError::new_err(
+                "O.bodies.appendClumped: expected a list of bodies (the members), got a single Body",
+            ));
+        }
+        let ids: Vec<usize> = self.append(py, bodies)?.extract(py)?;
+        let cid = self.clump_ids(py, &ids, disc);
+        match cid {
+            Ok(c) => Ok((c, ids)),
+            Err(e) => {
+                // all or nothing: the appended members go again
+                for &id in &ids {
+                    let _ = self.erase_id(py, id);
+                }
+                Err(e)
+            }
+        }
+    }
+    /// `O.bodies.clump(ids, discretization=0)`: make the existing bodies `ids` one rigid clump
+    /// (as `appendClumped`); returns the clump's id.
+    #[pyo3(name = "clump", signature = (ids, discretization = None))]
+    fn clump_py(
+        &self,
+        py: Python<'_>,
+        ids: &Bound<'_, PyAny>,
+        discretization: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<usize> {
+        let disc = disc_arg(discretization)?;
+        let ids: Vec<i64> = ids.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "O.bodies.clump: ids must be a list of body ids, got {}",
+                super::values::type_name(ids)
+            ))
+        })?;
+        let ids: Vec<usize> = ids
+            .into_iter()
+            .map(|i| {
+                usize::try_from(i)
+                    .map_err(|_| pyo3::exceptions::PyValueError::new_err(format!("ids: {i} is not a body id (>= 0)")))
+            })
+            .collect::<PyResult<_>>()?;
+        self.clump_ids(py, &ids, disc)
+    }
+}

@@ -194,14 +194,20 @@ pub fn _fabric(py: Python<'_>, dim: usize, threshold: f64) -> Option<([[f64; 3];
 
 /// Coordination number of the scene of dimension `dim` (see `measure::coordination_number`).
 #[pyfunction]
-#[pyo3(signature = (dim = 3, cutoff = 0.0, skip_free = false))]
-pub fn _coordination(py: Python<'_>, dim: usize, cutoff: f64, skip_free: bool) -> PyResult<Option<f64>> {
+#[pyo3(signature = (dim = 3, cutoff = 0.0, skip_free = false, consider_clumps = false))]
+pub fn _coordination(
+    py: Python<'_>,
+    dim: usize,
+    cutoff: f64,
+    skip_free: bool,
+    consider_clumps: bool,
+) -> PyResult<Option<f64>> {
     if !(0.0..0.5).contains(&cutoff) {
         return Err(PyValueError::new_err(format!("cutoff = {cutoff} is out of range: must be in [0, 0.5)")));
     }
     let h = global(dim);
     let g = h.lock(py);
-    Ok(crate::with_scene!(&*g, s, D => crate::measure::coordination_number(s, cutoff, skip_free)))
+    Ok(crate::with_scene!(&*g, s, D => crate::measure::coordination_number_of(s, cutoff, skip_free, consider_clumps)))
 }
 
 /// Porosity of the scene of dimension `dim` in `volume` (`<= 0`: the particles' box).

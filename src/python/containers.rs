@@ -77,6 +77,14 @@ pub struct BodyContainer {
 }
 
 impl BodyContainer {
+    /// Make the bodies `ids` one clump ([`crate::clump`]); its id.
+    pub(crate) fn clump_ids(&self, py: Python<'_>, ids: &[usize], discretization: usize) -> PyResult<usize> {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.clump_bodies(ids, discretization).map(|c| c.0)).map_err(sim_err)
+    }
+    /// Erase body `id`.
+    pub(crate) fn erase_id(&self, py: Python<'_>, id: usize) -> PyResult<()> {
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.erase_body(crate::body::BodyId(id))).map_err(sim_err)
+    }
     /// The container of the scene `h`.
     pub(crate) fn new(h: Arc<SceneHandle>) -> Self {
         BodyContainer { h }
@@ -136,7 +144,7 @@ impl BodyContainer {
 #[pymethods]
 impl BodyContainer {
     /// Append a body or a list of bodies; returns the id or the list of ids.
-    fn append(&self, py: Python<'_>, b: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    pub(crate) fn append(&self, py: Python<'_>, b: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         if b.cast::<PyBody>().is_ok() {
             return Ok(self.append_one(py, b)?.into_pyobject(py)?.into_any().unbind());
         }

@@ -106,6 +106,4 @@ macro_rules! clump_method_not_available {
         }
     };
 }
-clump_method_not_available!(append_clumped, "appendClumped");
-clump_method_not_available!(clump, "clump");
 clump_method_not_available!(replace_by_clumps, "replaceByClumps");

@@ -158,7 +158,8 @@ def getFabricTensorPO2D():
 
 def avgNumInteractions(cutoff=0.0, skipFree=False, considerClumps=False):
     """Coordination number ``Z = 2C/N`` of the 2D particles (as :func:`sudodem.utils.avgNumInteractions`)."""
-    z = _core._coordination(2, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree))
+    z = _core._coordination(2, _a.real("cutoff", cutoff), _a.boolean("skipFree", skipFree),
+                            _a.boolean("considerClumps", considerClumps))
     return 0.0 if z is None else z
 
 

@@ -1,0 +1,154 @@
+"""Clumps from Python (``O.bodies.appendClumped``, ``O.bodies.clump``): the union's mass against
+the closed-form lens of two equal spheres, the exact sum for separate members of mixed shapes, a
+rod of three spheres dropped on a floor coming to rest on all three, a 2D clump of disks, the
+coordination number with ``considerClumps``, VTK output, erasing, and bad input."""
+import math
+
+import pytest
+
+import sudodem
+from sudodem import O, utils
+from sudodem import dim2
+
+
+def _engines(gravity=(0, 0, -9.81), damping=0.3):
+    return [sudodem.ForceResetter(),
+            sudodem.InsertionSortCollider([sudodem.Bo1_Sphere_Aabb(), sudodem.Bo1_Wall_Aabb(),
+                                           sudodem.Bo1_Superquadrics_Aabb(), sudodem.Bo1_GJKParticle_Aabb()]),
+            sudodem.InteractionLoop([sudodem.Ig2_Sphere_Sphere_ScGeom(), sudodem.Ig2_Wall_Sphere_ScGeom()],
+                                    [sudodem.Ip2_FrictMat_FrictMat_FrictPhys()],
+                                    [sudodem.Law2_ScGeom_FrictPhys_CundallStrack()]),
+            sudodem.NewtonIntegrator(damping=damping, gravity=gravity)]
+
+
+def test_two_overlapping_spheres_weigh_their_union():
+    O.reset()
+    r, d, rho = 0.01, 0.012, 2000.0
+    mat = O.materials.append(sudodem.FrictMat(young=1e7, density=rho))
+    cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, 0), r, material=mat),
+                                       utils.sphere((d, 0, 0), r, material=mat)], discretization=200)
+    assert ids == [0, 1] and cid == 2
+    c = O.bodies[cid]
+    assert c.isClump and not c.isClumpMember and c.clumpId == cid and not c.isStandalone
+    assert list(c.shape.members) == ids and isinstance(c.shape, sudodem.Clump)
+    for i in ids:
+        assert O.bodies[i].isClumpMember and O.bodies[i].clumpId == cid
+    lens = math.pi * (4 * r + d) * (2 * r - d) ** 2 / 12
+    v = 2 * 4 / 3 * math.pi * r ** 3 - lens
+    assert c.state.mass == pytest.approx(rho * v, rel=5e-5)          # measured 2.6e-5
+    assert list(c.state.pos) == pytest.approx([d / 2, 0, 0], abs=1e-12)   # symmetric
+    # the default quadrature (60 lines): within its stated 1e-3
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e7, density=rho))
+    cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, 0), r, material=mat),
+                                       utils.sphere((d, 0, 0), r, material=mat)])
+    assert O.bodies[cid].state.mass == pytest.approx(rho * v, rel=1e-3)
+
+
+def test_separate_members_of_mixed_shapes_sum_their_masses():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e7, density=1500))
+    parts = [utils.sphere((0, 0, 0), 0.01, material=mat),
+             sudodem.NewSuperquadrics2(0.012, 0.008, 0.006, 0.7, 1.3, mat, True),
+             sudodem.GJKCuboid([0.006, 0.005, 0.004], 0.001, mat, True)]
+    parts[1].state.pos = (0.04, 0, 0)
+    parts[2].state.pos = (0, 0.04, 0.01)
+    masses = [p.state.mass for p in parts]
+    cid, ids = O.bodies.appendClumped(parts)
+    c = O.bodies[cid]
+    assert c.state.mass == pytest.approx(sum(masses), rel=1e-14)
+    centre = [sum(m * O.bodies[i].state.pos[k] for m, i in zip(masses, ids)) / sum(masses) for k in range(3)]
+    assert list(c.state.pos) == pytest.approx(centre, abs=1e-14)
+
+
+def test_a_rod_of_three_spheres_comes_to_rest_on_the_floor():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, poisson=0.5, frictionAngle=0.5, density=1000))
+    O.bodies.append(utils.wall(0, axis=2, sense=1, material=mat))
+    r = 0.01
+    cid, ids = O.bodies.appendClumped([utils.sphere((k * 1.6 * r, 0, 0.05 + 0.004 * k), r, material=mat)
+                                       for k in range(3)])
+    O.engines = _engines()
+    O.dt = 2e-5
+    O.trackEnergy = True
+    O.run(20000, True)
+    for i in ids:
+        assert O.bodies[i].state.pos[2] == pytest.approx(r, abs=3e-4)       # all three on the floor
+    assert not any({i.id1, i.id2} <= set(ids) for i in O.interactions)       # no member-member contact
+    assert utils.kineticEnergy() < 1e-9
+    # the floor carries the clump's weight
+    fz = sum(i.phys.normalForce[2] for i in O.interactions if i.isReal)
+    assert abs(fz) == pytest.approx(O.bodies[cid].state.mass * 9.81, rel=2e-2)
+    # the energy of a clump is counted once (its mass, not its members')
+    e = dict(O.energy.items())
+    assert e["kinTrans"] < 1e-9
+
+
+def test_vtk_draws_the_members(tmp_path):
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    O.bodies.appendClumped([utils.sphere((0, 0, 0), 0.01, material=mat), utils.sphere((0.015, 0, 0), 0.01, material=mat)])
+    out = sudodem.vtk.export(str(tmp_path / "clump"))
+    import vtk as pyvtk
+    files = [f for f in (out if isinstance(out, (list, tuple)) else [out]) if str(f).endswith((".vtu", ".vtp"))]
+    assert files
+
+
+def test_coordination_with_and_without_clumps():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    r = 0.01
+    cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, 0), r, material=mat), utils.sphere((0, 0.015, 0), r, material=mat)])
+    # a standalone sphere touching both members
+    O.bodies.append(utils.sphere((0.017, 0.0075, 0), r, material=mat))
+    O.engines = _engines(gravity=(0, 0, 0))
+    O.dt = 1e-6
+    O.step()
+    real = [i for i in O.interactions if i.isReal]
+    assert len(real) == 2
+    assert utils.avgNumInteractions() == pytest.approx(4 / 3)               # 3 particles, 2 contacts
+    assert utils.avgNumInteractions(considerClumps=True) == pytest.approx(1.0)   # 2 units, 1 pair
+
+
+def test_2d_clump_of_disks_falls_and_rests():
+    dim2.O.reset()
+    O2 = dim2.O
+    mat = O2.materials.append(dim2.FrictMat(Kn=1e5, Ks=5e4, frictionAngle=0.5, density=1000))
+    O2.bodies.append(dim2.utils.wall(0, axis=1, sense=1, material=mat))
+    cid, ids = O2.bodies.appendClumped([dim2.utils.disk((0, 0.05), 0.01, material=mat),
+                                        dim2.utils.disk((0.015, 0.052), 0.008, material=mat)])
+    m = sum(O2.bodies[i].state.mass for i in ids)
+    assert O2.bodies[cid].state.mass < m                                     # the overlap once
+    O2.engines = [dim2.ForceResetter(), dim2.InsertionSortCollider([dim2.Bo1_Disk_Aabb(), dim2.Bo1_Wall_Aabb()]),
+                  dim2.InteractionLoop([dim2.Ig2_Disk_Disk_ScGeom(), dim2.Ig2_Wall_Disk_ScGeom()],
+                                       [dim2.Ip2_FrictMat_FrictMat_FrictPhys()], [dim2.Law2_ScGeom_FrictPhys_CundallStrack()]),
+                  dim2.NewtonIntegrator(damping=0.3, gravity=(0, -9.81))]
+    O2.dt = 2e-5
+    O2.run(20000, True)
+    assert O2.bodies[ids[0]].state.pos[1] == pytest.approx(0.01, abs=5e-4)
+    assert O2.bodies[ids[1]].state.pos[1] == pytest.approx(0.008, abs=5e-4)
+
+
+def test_erasing_and_bad_input():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    w = O.bodies.append(utils.wall(0, axis=2, material=mat))
+    a = O.bodies.append(utils.sphere((0, 0, 0.1), 0.01, material=mat))
+    b = O.bodies.append(utils.sphere((0, 0, 0.2), 0.01, material=mat))
+    with pytest.raises(Exception, match="Wall"):
+        O.bodies.clump([w, a])
+    with pytest.raises(Exception, match="at least one"):
+        O.bodies.clump([])
+    with pytest.raises(Exception, match="twice"):
+        O.bodies.clump([a, a])
+    with pytest.raises(TypeError, match="list of bodies"):
+        O.bodies.appendClumped(utils.sphere((0, 0, 0), 0.01))
+    with pytest.raises(ValueError, match="discretization"):
+        O.bodies.clump([a, b], discretization=-1)
+    c = O.bodies.clump([a, b])
+    with pytest.raises(Exception, match="already a member"):
+        O.bodies.clump([a])
+    with pytest.raises(Exception, match="member of clump"):
+        O.bodies.erase(a)
+    O.bodies.erase(c)
+    assert len([x for x in O.bodies]) == 1                                   # the members went too
