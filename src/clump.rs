@@ -102,9 +102,10 @@ fn chord(m: &MemberMass<'_>, y: Real, z: Real, dim: usize) -> Option<(Real, Real
 
 /// Mass properties of the union of `members` (module docs); `dim` is 2 or 3.
 pub fn union_mass(members: &[MemberMass<'_>], discretization: usize, dim: usize) -> UnionMass {
-    let overlapping = members.iter().enumerate().any(|(i, a)| {
-        members[i + 1..].iter().any(|b| (a.ball.0 - b.ball.0).norm() < a.ball.1 + b.ball.1)
-    });
+    let overlapping = members
+        .iter()
+        .enumerate()
+        .any(|(i, a)| members[i + 1..].iter().any(|b| (a.ball.0 - b.ball.0).norm() < a.ball.1 + b.ball.1));
     if !overlapping {
         let mass: Real = members.iter().map(|m| m.mass).sum();
         let centre = members.iter().map(|m| m.centre * m.mass).sum::<Vec3>() / mass;
@@ -185,6 +186,12 @@ impl<D: Space> Scene<D> {
     /// docs) with `discretization` lines of the overlap quadrature (0: the default); returns the
     /// clump's id. The clump moves with the members' momentum and angular momentum.
     pub fn clump_bodies(&mut self, ids: &[usize], discretization: usize) -> Result<BodyId, SimError> {
+        self.clump_into(ids, discretization, None)
+    }
+
+    /// Make `ids` a clump: a new clump body, or the existing clump body `reuse` (dissolved before)
+    /// refilled.
+    fn clump_into(&mut self, ids: &[usize], discretization: usize, reuse: Option<usize>) -> Result<BodyId, SimError> {
         if ids.is_empty() {
             return Err(SimError::Invalid("a clump needs at least one member".into()));
         }
@@ -251,11 +258,8 @@ impl<D: Space> Scene<D> {
         if !(u.mass > 0.0 && u.centre.iter().all(|x| x.is_finite())) {
             return Err(SimError::Invalid("the clump's mass could not be computed (no member volume found)".into()));
         }
-        let (moments, q) = if dim == 3 {
-            principal(&u.inertia)
-        } else {
-            (Vec3::new(0.0, 0.0, u.inertia[(2, 2)]), Quat::identity())
-        };
+        let (moments, q) =
+            if dim == 3 { principal(&u.inertia) } else { (Vec3::new(0.0, 0.0, u.inertia[(2, 2)]), Quat::identity()) };
         // momentum and angular momentum of the members
         let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
         for &id in ids {
@@ -296,7 +300,14 @@ impl<D: Space> Scene<D> {
         body.bounded = false;
         body.aspherical = dim == 3;
         body.mask = first.mask;
-        let cid = self.add_body(body)?;
+        let cid = match reuse {
+            Some(c) => {
+                body.id = c;
+                self.bodies[c] = body;
+                BodyId(c)
+            }
+            None => self.add_body(body)?,
+        };
         for &id in ids {
             self.bodies[id].clump = Some(cid.0 as u32);
             for &other in ids {
@@ -305,10 +316,107 @@ impl<D: Space> Scene<D> {
                 }
             }
         }
-        self.clumps.push(cid.0 as u32);
+        if !self.clumps.contains(&(cid.0 as u32)) {
+            self.clumps.push(cid.0 as u32);
+        }
         update_members(&mut self.bodies, &self.clumps);
         self.bodies_version += 1;
         Ok(cid)
+    }
+
+    /// The member ids of clump `clump` (an error naming it when it is not a clump).
+    pub fn clump_members(&self, clump: usize) -> Result<Vec<usize>, SimError> {
+        match self.bodies.get(clump).filter(|b| !b.erased).and_then(|b| b.shape.as_clump()) {
+            Some(c) => Ok(c.members.iter().map(|&m| m as usize).collect()),
+            None => Err(SimError::Invalid(format!("body #{clump} is not a clump"))),
+        }
+    }
+
+    /// Free the members of clump `clump` (they keep their rigid-body velocities); the clump body
+    /// stays, empty, for [`Self::clump_into`] to refill.
+    fn dissolve(&mut self, clump: usize) -> Result<Vec<usize>, SimError> {
+        let members = self.clump_members(clump)?;
+        update_members(&mut self.bodies, &[clump as u32]);
+        for &m in &members {
+            self.bodies[m].clump = None;
+        }
+        Ok(members)
+    }
+
+    /// `O.bodies.releaseFromClump(id, clumpId)`: member `id` leaves the clump, whose mass
+    /// properties are those of the remaining members (a clump left empty is erased).
+    pub fn release_from_clump(&mut self, id: usize, clump: usize, discretization: usize) -> Result<(), SimError> {
+        let members = self.clump_members(clump)?;
+        if !members.contains(&id) {
+            return Err(SimError::Invalid(format!("body #{id} is not a member of clump #{clump}")));
+        }
+        self.dissolve(clump)?;
+        let rest: Vec<usize> = members.into_iter().filter(|&m| m != id).collect();
+        if rest.is_empty() {
+            self.clumps.retain(|&c| c as usize != clump);
+            if let Some(c) = self.bodies[clump].shape.as_clump_mut() {
+                c.members.clear(); // (erasing a clump erases its members: it has none left)
+            }
+            return self.erase_body(BodyId(clump));
+        }
+        self.clump_into(&rest, discretization, Some(clump)).map(|_| ())
+    }
+
+    /// `O.bodies.addToClump(ids, clumpId)`: the bodies `ids` (standalone bodies, or clumps, whose
+    /// members are taken over and which are erased) join clump `clump`, whose mass properties are
+    /// recomputed.
+    pub fn add_to_clump(&mut self, ids: &[usize], clump: usize, discretization: usize) -> Result<(), SimError> {
+        let mut members = self.clump_members(clump)?;
+        let mut others = vec![];
+        for &id in ids {
+            if id == clump || members.contains(&id) {
+                return Err(SimError::Invalid(format!("body #{id} is already in clump #{clump}")));
+            }
+            let Some(b) = self.bodies.get(id).filter(|b| !b.erased) else {
+                return Err(SimError::range("id", id, "must be the id of a body in the scene"));
+            };
+            if let Some(c) = b.shape.as_clump() {
+                others.push((id, c.members.iter().map(|&m| m as usize).collect::<Vec<_>>()));
+            } else if let Some(c) = b.clump {
+                return Err(SimError::Invalid(format!("body #{id} is a member of clump #{c}: add the clump instead")));
+            } else if b.shape.kind().is_boundary() || !b.dynamic || !(b.state.mass > 0.0) {
+                return Err(SimError::Invalid(format!(
+                    "body #{id} is a {} that is not a free particle: it cannot join a clump",
+                    b.shape.kind().name()
+                )));
+            }
+        }
+        self.dissolve(clump)?;
+        for &id in ids {
+            match others.iter().find(|o| o.0 == id) {
+                Some((c, ms)) => {
+                    let c = *c;
+                    self.dissolve(c)?;
+                    members.extend(ms);
+                    self.clumps.retain(|&x| x as usize != c);
+                    let b = &mut self.bodies[c];
+                    b.erased = true;
+                    b.dynamic = false;
+                }
+                None => members.push(id),
+            }
+        }
+        self.clump_into(&members, discretization, Some(clump)).map(|_| ())
+    }
+
+    /// `O.bodies.updateClumpProperties(excludeList, discretization)`: recompute the mass
+    /// properties of every clump (but those listed) from its members' current shapes and
+    /// masses (e.g. after the members were grown or their density changed).
+    pub fn update_clump_properties(&mut self, exclude: &[usize], discretization: usize) -> Result<(), SimError> {
+        for c in self.clumps.clone() {
+            let c = c as usize;
+            if exclude.contains(&c) {
+                continue;
+            }
+            let members = self.dissolve(c)?;
+            self.clump_into(&members, discretization, Some(c))?;
+        }
+        Ok(())
     }
 }
 

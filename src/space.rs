@@ -2,12 +2,12 @@
 //! shapes. The layers below (math, shapes, contacts) know only [`crate::math::Dim`]; bodies, the engines and the
 //! scene are generic over [`Space`].
 
+use crate::body::Body;
 use crate::contact::NarrowPhase;
 use crate::kinematics::Kinematics;
-use crate::body::Body;
 use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
-use nalgebra::UnitComplex;
 use crate::shape::{ParticleVolume, Shape2, Shape3, ShapeSet};
+use nalgebra::UnitComplex;
 
 /// A dimension with its shapes and kinematics: what bodies, engines and scenes are generic over.
 /// The conversions to 3D (z = 0, rotations about z in 2D) serve the code written once in 3D

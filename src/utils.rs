@@ -162,7 +162,6 @@ pub fn point_inside(b: &crate::body::Body<D3>) -> Option<Box<dyn Fn(&Vec3) -> bo
     })
 }
 
-
 /// Porosity of the box `[lo, hi]` by voxel sampling (SudoDEM's `utils.voxelPorosity`): the
 /// fraction of voxel centres inside no particle, with `resolution` voxels along the box's longest
 /// side. Spheres, superellipsoids and poly-superellipsoids (inside–outside function of Eqs. 6–8

@@ -24,7 +24,13 @@ fn revolution(c: &[Real], r: &[Real]) -> (Real, Real, Real, Real) {
     let mut m = [0.0; 4]; // ∫πρ², ∫πρ²x, ∫πρ²x², ∫πρ⁴/2
     for k in 0..=n {
         let x = lo + k as Real * h;
-        let w = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+        let w = if k == 0 || k == n {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         let a = std::f64::consts::PI * rho2(x);
         m[0] += w * a;
         m[1] += w * a * x;

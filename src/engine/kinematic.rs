@@ -470,7 +470,9 @@ impl KinematicEngine {
                     }
                 };
                 let pc = ctx.bodies[c].state.pos;
-                for b in ctx.bodies.iter().filter(|b| b.dynamic && b.clump.is_none() && b.id != c && in_mask(*mask, b.mask)) {
+                for b in
+                    ctx.bodies.iter().filter(|b| b.dynamic && b.clump.is_none() && b.id != c && in_mask(*mask, b.mask))
+                {
                     let d = pc - b.state.pos;
                     let r2 = d.norm2();
                     if r2 == 0.0 {

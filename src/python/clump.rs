@@ -108,3 +108,59 @@ impl super::containers::BodyContainer {
         self.clump_ids(py, &ids, disc)
     }
 }
+
+#[pymethods]
+impl super::containers::BodyContainer {
+    /// `O.bodies.releaseFromClump(id, clumpId, discretization=0)`: member `id` leaves the clump
+    /// (keeping its velocity); the clump's mass properties become those of the remaining members
+    /// (a clump left empty is erased).
+    #[pyo3(name = "releaseFromClump", signature = (id, clumpId, discretization = None))]
+    #[allow(non_snake_case)]
+    fn release_from_clump(
+        &self,
+        py: Python<'_>,
+        id: &Bound<'_, PyAny>,
+        clumpId: &Bound<'_, PyAny>,
+        discretization: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = super::values::arg_int(id, "id", 0, u32::MAX as i64)? as usize;
+        let c = super::values::arg_int(clumpId, "clumpId", 0, u32::MAX as i64)? as usize;
+        let d = disc_arg(discretization)?;
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.release_from_clump(id, c, d))
+            .map_err(super::handle::sim_err)
+    }
+    /// `O.bodies.addToClump(ids, clumpId, discretization=0)`: standalone bodies (or whole clumps,
+    /// whose members are taken over) join the clump; its mass properties are recomputed.
+    #[pyo3(name = "addToClump", signature = (ids, clumpId, discretization = None))]
+    #[allow(non_snake_case)]
+    fn add_to_clump(
+        &self,
+        py: Python<'_>,
+        ids: &Bound<'_, PyAny>,
+        clumpId: &Bound<'_, PyAny>,
+        discretization: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let ids: Vec<usize> = match ids.extract::<Vec<i64>>() {
+            Ok(v) => v.into_iter().map(|x| x.max(0) as usize).collect(),
+            Err(_) => vec![super::values::arg_int(ids, "ids", 0, u32::MAX as i64)? as usize],
+        };
+        let c = super::values::arg_int(clumpId, "clumpId", 0, u32::MAX as i64)? as usize;
+        let d = disc_arg(discretization)?;
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.add_to_clump(&ids, c, d)).map_err(super::handle::sim_err)
+    }
+    /// `O.bodies.updateClumpProperties(excludeList=[], discretization=0)`: recompute every
+    /// clump's mass properties (but those listed) from its members' current shapes and masses.
+    #[pyo3(name = "updateClumpProperties", signature = (excludeList = None, discretization = None))]
+    #[allow(non_snake_case)]
+    fn update_clump_properties(
+        &self,
+        py: Python<'_>,
+        excludeList: Option<Vec<usize>>,
+        discretization: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let d = disc_arg(discretization)?;
+        let ex = excludeList.unwrap_or_default();
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.update_clump_properties(&ex, d))
+            .map_err(super::handle::sim_err)
+    }
+}

@@ -73,13 +73,14 @@ fn add_material(
 /// `O.bodies`.
 #[pyclass(name = "BodyContainer", module = "sudodem._core")]
 pub struct BodyContainer {
-    h: Arc<SceneHandle>,
+    pub(crate) h: Arc<SceneHandle>,
 }
 
 impl BodyContainer {
     /// Make the bodies `ids` one clump ([`crate::clump`]); its id.
     pub(crate) fn clump_ids(&self, py: Python<'_>, ids: &[usize], discretization: usize) -> PyResult<usize> {
-        crate::with_scene!(&mut *self.h.lock(py), s, D => s.clump_bodies(ids, discretization).map(|c| c.0)).map_err(sim_err)
+        crate::with_scene!(&mut *self.h.lock(py), s, D => s.clump_bodies(ids, discretization).map(|c| c.0))
+            .map_err(sim_err)
     }
     /// Erase body `id`.
     pub(crate) fn erase_id(&self, py: Python<'_>, id: usize) -> PyResult<()> {

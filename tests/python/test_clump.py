@@ -152,3 +152,54 @@ def test_erasing_and_bad_input():
         O.bodies.erase(a)
     O.bodies.erase(c)
     assert len([x for x in O.bodies]) == 1                                   # the members went too
+
+
+def test_release_add_and_update():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    r = 0.01
+    s = [O.bodies.append(utils.sphere((0.03 * k, 0, 0), r, material=mat)) for k in range(4)]
+    m1 = O.bodies[s[0]].state.mass
+    c = O.bodies.clump(s[:3])
+    assert O.bodies[c].state.mass == pytest.approx(3 * m1, rel=1e-14)
+    O.bodies.releaseFromClump(s[2], c)
+    assert list(O.bodies[c].shape.members) == s[:2] and O.bodies[s[2]].isStandalone
+    assert O.bodies[c].state.mass == pytest.approx(2 * m1, rel=1e-14)
+    assert list(O.bodies[c].state.pos) == pytest.approx([0.015, 0, 0], abs=1e-14)
+    # a standalone body and a whole clump join
+    c2 = O.bodies.clump([s[3]])
+    O.bodies.addToClump([s[2], c2], c)
+    assert sorted(O.bodies[c].shape.members) == s and O.bodies[c].state.mass == pytest.approx(4 * m1, rel=1e-14)
+    assert all(O.bodies[i].clumpId == c for i in s)
+    with pytest.raises(Exception, match="already in clump"):
+        O.bodies.addToClump([s[0]], c)
+    # members grown: updateClumpProperties follows their new masses
+    for i in s:
+        O.bodies[i].state.mass = 2 * m1
+    O.bodies.updateClumpProperties()
+    assert O.bodies[c].state.mass == pytest.approx(8 * m1, rel=1e-14)
+    # the last member released: the clump goes
+    for i in s[:3]:
+        O.bodies.releaseFromClump(i, c)
+    O.bodies.releaseFromClump(s[3], c)
+    assert all(O.bodies[i].isStandalone for i in s)
+    with pytest.raises(Exception, match="not a clump"):
+        O.bodies.releaseFromClump(s[0], c)
+
+
+def test_checkpoint_of_a_falling_clump_restarts_identically(tmp_path):
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, frictionAngle=0.5, density=1000))
+    O.bodies.append(utils.wall(0, axis=2, sense=1, material=mat))
+    O.bodies.appendClumped([utils.sphere((0, 0, 0.03), 0.01, material=mat), utils.sphere((0.012, 0, 0.035), 0.008, material=mat)])
+    O.engines = _engines()
+    O.dt = 2e-5
+    O.run(2000, True)
+    f = str(tmp_path / "c.sudodem")
+    O.save(f)
+    O.run(3000, True)
+    straight = [tuple(b.state.pos) for b in O.bodies]
+    O.load(f)
+    assert O.bodies[3].isClump and O.bodies[1].clumpId == 3
+    O.run(3000, True)
+    assert [tuple(b.state.pos) for b in O.bodies] == straight
