@@ -28,7 +28,6 @@ FEATURES = {
 #: modules users import -> what they belong to
 MODULES = {
     "_fem_utils": "flexible FE membranes",
-    "ymport": "mesh/packing import (ymport)",
     "utilspost": "post-processing helpers (utilspost)",
 }
 
