@@ -184,7 +184,8 @@ pub fn principal(inertia: &Matrix3<Real>) -> (Vec3, Quat) {
 impl<D: Space> Scene<D> {
     /// `O.bodies.clump(ids)` / `appendClumped`: make the bodies `ids` one rigid clump (module
     /// docs) with `discretization` lines of the overlap quadrature (0: the default); returns the
-    /// clump's id. The clump moves with the members' momentum and angular momentum.
+    /// clump's id. The clump takes the rigid motion of its members' momenta (members moving
+    /// rigidly keep their motion).
     pub fn clump_bodies(&mut self, ids: &[usize], discretization: usize) -> Result<BodyId, SimError> {
         self.clump_into(ids, discretization, None)
     }
@@ -260,21 +261,39 @@ impl<D: Space> Scene<D> {
         }
         let (moments, q) =
             if dim == 3 { principal(&u.inertia) } else { (Vec3::new(0.0, 0.0, u.inertia[(2, 2)]), Quat::identity()) };
-        // momentum and angular momentum of the members
-        let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
+        // The rigid motion that best carries the members' momenta: v = Σ mᵢvᵢ / Σ mᵢ and
+        // ω = I⁻¹ L with L and I the members' angular momentum and inertia about the centre (the
+        // members' own masses, so that overlaps do not inflate the velocities; members already
+        // moving rigidly keep exactly their motion).
+        // (about the members' own mass centre cm, then carried to the union's centre)
+        let msum: Real = ids.iter().map(|&id| self.bodies[id].state.mass).sum();
+        let cm = ids
+            .iter()
+            .map(|&id| crate::cell::to3(&self.bodies[id].state.pos) * self.bodies[id].state.mass)
+            .sum::<Vec3>()
+            / msum;
+        let (mut p, mut l, mut isum) = (Vec3::zeros(), Vec3::zeros(), Matrix3::zeros());
         for &id in ids {
             let st = &self.bodies[id].state;
             let v = crate::cell::to3(&st.vel);
-            let d = crate::cell::to3(&st.pos) - u.centre;
+            let d = crate::cell::to3(&st.pos) - cm;
             p += v * st.mass;
             let qm = D::rot_to_quat(&st.ori);
             let w = D::ang_to3(&st.ang_vel);
             let wl = qm.inverse_transform_vector(&w);
-            l += d.cross(&v) * st.mass + qm.transform_vector(&wl.component_mul(&D::moments_to3(&st.inertia)));
+            let mom = D::moments_to3(&st.inertia);
+            l += d.cross(&v) * st.mass + qm.transform_vector(&wl.component_mul(&mom));
+            let r = qm.to_rotation_matrix();
+            isum += r.matrix() * Matrix3::from_diagonal(&mom) * r.matrix().transpose() + parallel_axis(st.mass, &d);
         }
-        let v = p / u.mass;
-        let wl = q.inverse_transform_vector(&l);
-        let w = q.transform_vector(&Vec3::from_fn(|k, _| if moments[k] > 0.0 { wl[k] / moments[k] } else { 0.0 }));
+        let w = if dim == 3 {
+            isum.try_inverse().map(|inv| inv * l).unwrap_or_else(Vec3::zeros)
+        } else if isum[(2, 2)] > 0.0 {
+            Vec3::new(0.0, 0.0, l.z / isum[(2, 2)])
+        } else {
+            Vec3::zeros()
+        };
+        let v = p / msum + w.cross(&(u.centre - cm));
         let ori = D::quat_to_rot(&q);
         let pos: D::V = crate::cell::from3(&u.centre);
         let mut shape = Clump::<D>::default();

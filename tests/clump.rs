@@ -235,3 +235,24 @@ fn clumps_run_bit_identically_on_one_and_two_threads() {
     assert!(a.1 >= 15, "{} contacts", a.1);
     assert!(a == b, "1 and 2 threads differ");
 }
+
+#[test]
+fn members_moving_rigidly_keep_their_motion_in_the_clump() {
+    let mut s: Scene<D3> = Scene::new();
+    let m = frict(&mut s);
+    let (v0, w0, x0) = (Vec3::new(0.3, -0.1, 0.2), Vec3::new(2.0, 1.0, -3.0), Vec3::new(0.01, 0.0, 0.0));
+    let pts = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.012, 0.004, 0.0), Vec3::new(0.004, 0.013, 0.006)];
+    let ids: Vec<usize> = pts
+        .iter()
+        .map(|p| {
+            let id = s.add_sphere(*p, 0.008, m).unwrap().0;
+            s.bodies[id].state.vel = v0 + w0.cross(&(p - x0));
+            s.bodies[id].state.ang_vel = w0;
+            id
+        })
+        .collect();
+    let c = s.clump_bodies(&ids, 0).unwrap().0;
+    let st = &s.bodies[c].state;
+    assert!((st.ang_vel - w0).norm() < 1e-12 * w0.norm(), "{:?}", st.ang_vel);
+    assert!((st.vel - (v0 + w0.cross(&(st.pos - x0)))).norm() < 1e-12, "{:?}", st.vel);
+}

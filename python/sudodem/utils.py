@@ -5,7 +5,7 @@ from ._core import Vector3, Quaternion  # noqa: F401  (SudoDEM scripts use them 
 from ._common import defaultMaterial, randomColor, resolve_material
 from . import _args as _a
 
-__all__ = ["sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep",
+__all__ = ["clumpTemplate", "sphere", "capsule", "wall", "unbalancedForce", "kineticEnergy", "defaultMaterial", "randomColor", "PWaveTimeStep", "RayleighWaveTimeStep", "SpherePWaveTimeStep",
            "aabbExtrema", "voxelPorosity", "facet", "setContactFriction", "calm", "getStress", "fabricTensor",
            "avgNumInteractions", "getMeanCN", "porosity", "voidRatio", "normalShearStressTensors", "bodyStressTensors",
            "sumForces", "sumTorques", "forcesOnPlane", "forcesOnCoordPlane", "momentum", "angularMomentum", "psd",
@@ -339,3 +339,6 @@ def aabbWalls(extrema=None, thickness=0, oversizeFactor=1.5, **kw):
         walls.append(wall(lo[axis], axis, sense=1, **kw))
         walls.append(wall(hi[axis], axis, sense=-1, **kw))
     return walls
+
+
+from ._clumps import clumpTemplate  # noqa: E402  (YADE's utils.clumpTemplate)

@@ -148,6 +148,24 @@ impl super::containers::BodyContainer {
         let d = disc_arg(discretization)?;
         crate::with_scene!(&mut *self.h.lock(py), s, D => s.add_to_clump(&ids, c, d)).map_err(super::handle::sim_err)
     }
+    /// `O.bodies.replaceByClumps(ctList, amounts, discretization=0, seed=None)`: replace the
+    /// fractions `amounts` of the standalone spheres by clumps of the templates `ctList`
+    /// (`utils.clumpTemplate`), each scaled to the volume of the sphere it replaces and randomly
+    /// oriented; returns `[(clumpId, [memberIds]), ...]` (`sudodem._clumps.replace_by_clumps`).
+    #[pyo3(name = "replaceByClumps", signature = (ctList, amounts, discretization = None, seed = None))]
+    #[allow(non_snake_case)]
+    fn replace_by_clumps(
+        slf: Bound<'_, Self>,
+        ctList: &Bound<'_, PyAny>,
+        amounts: &Bound<'_, PyAny>,
+        discretization: Option<&Bound<'_, PyAny>>,
+        seed: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        let py = slf.py();
+        let discretization = disc_arg(discretization)?;
+        let f = py.import("sudodem._clumps")?.getattr("replace_by_clumps")?;
+        Ok(f.call1((slf, ctList, amounts, discretization, seed))?.unbind())
+    }
     /// `O.bodies.updateClumpProperties(excludeList=[], discretization=0)`: recompute every
     /// clump's mass properties (but those listed) from its members' current shapes and masses.
     #[pyo3(name = "updateClumpProperties", signature = (excludeList = None, discretization = None))]
@@ -163,4 +181,47 @@ impl super::containers::BodyContainer {
         crate::with_scene!(&mut *self.h.lock(py), s, D => s.update_clump_properties(&ex, d))
             .map_err(super::handle::sim_err)
     }
+}
+
+/// `_core._sphere_union_volume(centres, radii, discretization=0)`: the volume, centroid and
+/// inertia tensor (density 1, about the centroid) of a union of spheres, as the clumps compute
+/// them ([`crate::clump::union_mass`]).
+#[pyfunction]
+#[pyo3(signature = (centres, radii, discretization = 0))]
+pub fn _sphere_union_volume(
+    centres: Vec<[f64; 3]>,
+    radii: Vec<f64>,
+    discretization: usize,
+) -> PyResult<(f64, [f64; 3], [[f64; 3]; 3])> {
+    use crate::math::Vec3;
+    if centres.len() != radii.len() || radii.is_empty() {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "centres and radii must be non-empty and of the same length",
+        ));
+    }
+    if radii.iter().any(|r| !(r.is_finite() && *r > 0.0)) || centres.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(pyo3::exceptions::PyValueError::new_err("radii must be > 0 and the centres finite"));
+    }
+    let members: Vec<crate::clump::MemberMass<'_>> = centres
+        .iter()
+        .zip(&radii)
+        .map(|(c, &r)| {
+            let c = Vec3::new(c[0], c[1], c[2]);
+            let v = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+            crate::clump::MemberMass {
+                mass: v,
+                centre: c,
+                inertia: nalgebra::Matrix3::identity() * (0.4 * v * r * r),
+                ball: (c, r),
+                is_ball: true,
+                lo: c - Vec3::repeat(r),
+                hi: c + Vec3::repeat(r),
+                inside: Box::new(move |p: &Vec3| (p - c).norm_squared() <= r * r),
+                density: 1.0,
+            }
+        })
+        .collect();
+    let u = crate::clump::union_mass(&members, discretization, 3);
+    let i = u.inertia;
+    Ok((u.mass, [u.centre.x, u.centre.y, u.centre.z], std::array::from_fn(|r| std::array::from_fn(|c| i[(r, c)]))))
 }

@@ -142,6 +142,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<peri_triax::PyPeriIsoCompressor>()?;
     m.add_class::<peri3d::PyPeri3dController>()?;
     m.add_class::<clump::PyClump>()?;
+    m.add_function(wrap_pyfunction!(clump::_sphere_union_volume, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_gjk_particle, m)?)?;
     m.add_function(wrap_pyfunction!(gjk::_facet, m)?)?;

@@ -187,14 +187,6 @@ impl Omega {
     }
 }
 
-/// The error of a SudoDEM feature that sudodem does not have yet (`sudodem._missing`).
-pub(crate) fn not_available(py: Python<'_>, what: &str, feature: &str) -> PyErr {
-    match py.import("sudodem._missing").and_then(|m| m.call_method1("error", (what, feature))) {
-        Ok(e) => PyErr::from_value(e),
-        Err(e) => e,
-    }
-}
-
 /// Write `bytes` to `file` through a temporary file beside it (same directory, a name no user
 /// file has), renamed over `file` when complete; the temporary file is removed on failure.
 pub(crate) fn write_atomically(file: &std::path::Path, bytes: &[u8]) -> PyResult<()> {

@@ -85,25 +85,3 @@ impl Omega {
         write_atomically(&fileName, &bytes)
     }
 }
-
-/// A method of `O.bodies` for clumps, which sudodem does not have yet: it takes any arguments
-/// and raises `NotYetAvailableError` naming itself.
-macro_rules! clump_method_not_available {
-    ($rust:ident, $py:literal) => {
-        #[pymethods]
-        impl super::containers::BodyContainer {
-            #[doc = concat!("`O.bodies.", $py, "`: clumps are not available in sudodem yet (raises `NotYetAvailableError`).")]
-            #[pyo3(name = $py, signature = (*args, **kwargs))]
-            fn $rust(
-                &self,
-                py: Python<'_>,
-                args: &Bound<'_, pyo3::types::PyTuple>,
-                kwargs: Option<&Bound<'_, pyo3::types::PyDict>>,
-            ) -> PyResult<()> {
-                let _ = (args, kwargs);
-                Err(super::omega::not_available(py, concat!("O.bodies.", $py), "clumps"))
-            }
-        }
-    };
-}
-clump_method_not_available!(replace_by_clumps, "replaceByClumps");

@@ -203,3 +203,29 @@ def test_checkpoint_of_a_falling_clump_restarts_identically(tmp_path):
     assert O.bodies[3].isClump and O.bodies[1].clumpId == 3
     O.run(3000, True)
     assert [tuple(b.state.pos) for b in O.bodies] == straight
+
+
+def test_replace_by_clumps_keeps_each_spheres_volume():
+    O.reset()
+    rho = 1000.0
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=rho))
+    ids = [O.bodies.append(utils.sphere((0.05 * k, 0, 0), 0.01 + 0.001 * k, material=mat)) for k in range(10)]
+    O.bodies[ids[3]].state.vel = (1.0, 0, 0)
+    masses = {i: O.bodies[i].state.mass for i in ids}
+    rod = utils.clumpTemplate(relRadii=[1, 1, 1], relPositions=[[-1, 0, 0], [0, 0, 0], [1, 0, 0]])
+    pair = utils.clumpTemplate(relRadii=[1, 0.5], relPositions=[[0, 0, 0], [1, 0, 0]])
+    made = O.bodies.replaceByClumps([rod, pair], [0.4, 0.3], seed=4)
+    assert len(made) == 7 and [len(m) for _, m in made] == [3] * 4 + [2] * 3
+    for (cid, members), sid in zip(made, ids):
+        c = O.bodies[cid]
+        assert c.isClump and all(O.bodies[m].clumpId == cid for m in members)
+        # the clump weighs the sphere it replaced (the union's volume, within the quadrature's error)
+        assert c.state.mass == pytest.approx(masses[sid], rel=2e-3)
+        assert list(c.state.pos) == pytest.approx([0.05 * sid, 0, 0], abs=1e-4)
+    assert O.bodies[made[3][0]].state.vel[0] == pytest.approx(1.0)      # the sphere's velocity kept
+    left = [b for b in O.bodies if isinstance(b.shape, sudodem.Sphere) and b.isStandalone]
+    assert len(left) == 3
+    with pytest.raises(ValueError, match="amounts"):
+        O.bodies.replaceByClumps([rod], [1.5])
+    with pytest.raises(ValueError, match="relRadii"):
+        utils.clumpTemplate(relRadii=[1], relPositions=[])
