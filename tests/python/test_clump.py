@@ -229,3 +229,24 @@ def test_replace_by_clumps_keeps_each_spheres_volume():
         O.bodies.replaceByClumps([rod], [1.5])
     with pytest.raises(ValueError, match="relRadii"):
         utils.clumpTemplate(relRadii=[1], relPositions=[])
+
+
+def test_2d_clump_of_overlapping_superellipses_weighs_their_union():
+    from sudodem.dim2._superellipse_utils import NewSuperellipse
+    import numpy as np
+    dim2.O.reset()
+    O2 = dim2.O
+    mat = O2.materials.append(dim2.SuperellipseMat(Kn=1e5, Ks=5e4, frictionAngle=0.5, density=1000))
+    a = NewSuperellipse(0.02, 0.01, 1.0, mat, rotate=False)
+    b = NewSuperellipse(0.015, 0.012, 0.6, mat, rotate=False)
+    a.state.pos, b.state.pos = (0.0, 0.0), (0.025, 0.004)
+    rho_a = a.state.mass / (math.pi * 0.02 * 0.01)
+    cid, ids = O2.bodies.appendClumped([a, b], discretization=400)
+    # the union's area on a fine grid (numpy, independent of the clump code)
+    x, y = np.meshgrid(np.linspace(-0.025, 0.045, 2801), np.linspace(-0.015, 0.02, 1401))
+    h = (0.07 / 2800) * (0.035 / 1400)
+    ins_a = (x / 0.02) ** 2 + (y / 0.01) ** 2 <= 1
+    ins_b = np.abs((x - 0.025) / 0.015) ** (2 / 0.6) + np.abs((y - 0.004) / 0.012) ** (2 / 0.6) <= 1
+    area = np.count_nonzero(ins_a | ins_b) * h
+    assert O2.bodies[cid].state.mass == pytest.approx(rho_a * area, rel=2e-3)
+    assert O2.bodies[cid].state.mass < a.state.mass + b.state.mass
