@@ -437,10 +437,13 @@ fn update_interaction<D: Space>(
             }))
         }
     };
+    // (a clump member moves with its clump's mass: the damping ratio refers to it)
+    let mass_of = |b: &Body<D>| b.clump.map_or(b.state.mass, |c| bodies[c as usize].state.mass);
+    let (ma, mb) = (mass_of(b1), mass_of(b2));
     let m_eff = match (b1.dynamic, b2.dynamic) {
-        (true, true) => s1.mass * s2.mass / (s1.mass + s2.mass),
-        (true, false) => s1.mass,
-        (false, true) => s2.mass,
+        (true, true) => ma * mb / (ma + mb),
+        (true, false) => ma,
+        (false, true) => mb,
         _ => 0.0,
     };
     let out = if contact.phys.hertz.is_some() {
