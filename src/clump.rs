@@ -321,7 +321,24 @@ impl<D: Space> Scene<D> {
         body.mask = first.mask;
         let cid = match reuse {
             Some(c) => {
+                // the clump keeps what the user set on it: fixed or not, blocked degrees of
+                // freedom, damping, reference pose, mask, material, display
+                let old = &self.bodies[c];
                 body.id = c;
+                body.dynamic = old.dynamic;
+                body.mask = old.mask;
+                body.material = old.material;
+                body.wire = old.wire;
+                body.highlight = old.highlight;
+                body.state.blocked = old.state.blocked;
+                body.state.is_damped = old.state.is_damped;
+                body.state.ref_pos = old.state.ref_pos;
+                body.state.ref_ori = old.state.ref_ori;
+                body.shape.set_color(old.shape.color());
+                if !old.dynamic {
+                    body.state.vel = old.state.vel;
+                    body.state.ang_vel = old.state.ang_vel;
+                }
                 self.bodies[c] = body;
                 BodyId(c)
             }
@@ -348,6 +365,25 @@ impl<D: Space> Scene<D> {
         match self.bodies.get(clump).filter(|b| !b.erased).and_then(|b| b.shape.as_clump()) {
             Some(c) => Ok(c.members.iter().map(|&m| m as usize).collect()),
             None => Err(SimError::Invalid(format!("body #{clump} is not a clump"))),
+        }
+    }
+
+    /// Whether body `id` may become a clump member (the checks of [`Self::clump_into`]).
+    fn check_member(&self, id: usize) -> Result<(), SimError> {
+        let Some(b) = self.bodies.get(id) else {
+            return Err(SimError::range("id", id, &format!("must be a body id (0..{})", self.bodies.len())));
+        };
+        let kind = b.shape.kind();
+        if b.erased {
+            Err(SimError::Invalid(format!("body #{id} is erased: it cannot join a clump")))
+        } else if kind.is_boundary() || kind == ShapeKind::Clump {
+            Err(SimError::Invalid(format!("body #{id} is a {}: clumps are made of particles", kind.name())))
+        } else if !b.dynamic || !(b.state.mass > 0.0) {
+            Err(SimError::Invalid(format!(
+                "body #{id} is not dynamic or has no mass: a clump's members must be free particles"
+            )))
+        } else {
+            Ok(())
         }
     }
 
@@ -387,7 +423,11 @@ impl<D: Space> Scene<D> {
     pub fn add_to_clump(&mut self, ids: &[usize], clump: usize, discretization: usize) -> Result<(), SimError> {
         let mut members = self.clump_members(clump)?;
         let mut others = vec![];
-        for &id in ids {
+        // everything is checked before the clump is touched
+        for (k, &id) in ids.iter().enumerate() {
+            if ids[..k].contains(&id) {
+                return Err(SimError::Invalid(format!("body #{id} is listed twice")));
+            }
             if id == clump || members.contains(&id) {
                 return Err(SimError::Invalid(format!("body #{id} is already in clump #{clump}")));
             }
@@ -398,11 +438,13 @@ impl<D: Space> Scene<D> {
                 others.push((id, c.members.iter().map(|&m| m as usize).collect::<Vec<_>>()));
             } else if let Some(c) = b.clump {
                 return Err(SimError::Invalid(format!("body #{id} is a member of clump #{c}: add the clump instead")));
-            } else if b.shape.kind().is_boundary() || !b.dynamic || !(b.state.mass > 0.0) {
-                return Err(SimError::Invalid(format!(
-                    "body #{id} is a {} that is not a free particle: it cannot join a clump",
-                    b.shape.kind().name()
-                )));
+            } else {
+                self.check_member(id)?;
+            }
+        }
+        for m in members.iter().chain(others.iter().flat_map(|o| o.1.iter())) {
+            if !(self.bodies[*m].state.mass > 0.0) {
+                return Err(SimError::Invalid(format!("member #{m} has no mass: the clump cannot be recomputed")));
             }
         }
         self.dissolve(clump)?;
@@ -427,6 +469,17 @@ impl<D: Space> Scene<D> {
     /// properties of every clump (but those listed) from its members' current shapes and
     /// masses (e.g. after the members were grown or their density changed).
     pub fn update_clump_properties(&mut self, exclude: &[usize], discretization: usize) -> Result<(), SimError> {
+        // checked before any clump is touched
+        for &c in &self.clumps {
+            if exclude.contains(&(c as usize)) {
+                continue;
+            }
+            for m in self.clump_members(c as usize)? {
+                if !(self.bodies[m].state.mass > 0.0) {
+                    return Err(SimError::Invalid(format!("member #{m} of clump #{c} has no mass")));
+                }
+            }
+        }
         for c in self.clumps.clone() {
             let c = c as usize;
             if exclude.contains(&c) {
@@ -439,20 +492,35 @@ impl<D: Space> Scene<D> {
     }
 }
 
-/// Sum the members' forces and torques (about the clump's centre) into each clump's entry, in
-/// member order.
-pub fn gather_forces<D: Space>(bodies: &[Body<D>], clumps: &[u32], fb: &mut [(D::V, D::A)]) {
+/// The members' forces and torques (about the clump's centre) summed per clump in member order,
+/// added to each clump's own entry (which holds the forces applied to the clump itself); returns
+/// the sums, for [`release_forces`] to take back after the integration.
+pub fn gather_forces<D: Space>(bodies: &[Body<D>], clumps: &[u32], fb: &mut [(D::V, D::A)]) -> Vec<(D::V, D::A)> {
+    let mut out = Vec::with_capacity(clumps.len());
     for &c in clumps {
         let cb = &bodies[c as usize];
-        let Some(cl) = cb.shape.as_clump() else { continue };
         let (mut f, mut t) = (D::V::zero(), D::A::zero());
-        for &m in &cl.members {
-            let (fm, tm) = fb[m as usize];
-            f += fm;
-            t += tm + D::cross(&(bodies[m as usize].state.pos - cb.state.pos), &fm);
+        if let Some(cl) = cb.shape.as_clump() {
+            for &m in &cl.members {
+                let (fm, tm) = fb[m as usize];
+                f += fm;
+                t += tm + D::cross(&(bodies[m as usize].state.pos - cb.state.pos), &fm);
+            }
         }
         fb[c as usize].0 += f;
         fb[c as usize].1 += t;
+        out.push((f, t));
+    }
+    out
+}
+
+/// Take the members' sums of [`gather_forces`] out of the clumps' entries again: outside the
+/// integrator a clump's entry holds only the forces applied to the clump itself (what
+/// `O.forces.f(clumpId)` and the unbalanced force read, adding the members').
+pub fn release_forces<D: Space>(clumps: &[u32], gathered: &[(D::V, D::A)], fb: &mut [(D::V, D::A)]) {
+    for (&c, (f, t)) in clumps.iter().zip(gathered) {
+        fb[c as usize].0 -= *f;
+        fb[c as usize].1 -= *t;
     }
 }
 

@@ -106,10 +106,9 @@ impl<D: Space> Forces<D> {
         let mut nb = 0usize;
         for b in bodies.iter().filter(|b| b.dynamic && !b.erased && b.clump.is_none()) {
             let own = |id: usize| self.fb.get(id).map(|x| x.0).unwrap_or(D::V::zero());
-            // a clump: the sum of its members' forces (its own entry holds them only after the
-            // integrator gathered them)
+            // a clump: its own entry (forces applied to it) and its members' forces
             let f = match b.shape.as_clump() {
-                Some(c) => c.members.iter().fold(D::V::zero(), |a, &m| a + own(m as usize)),
+                Some(c) => c.members.iter().fold(own(b.id), |a, &m| a + own(m as usize)),
                 None => own(b.id),
             } + *g * b.state.mass;
             sum_f += f.norm();

@@ -256,3 +256,49 @@ fn members_moving_rigidly_keep_their_motion_in_the_clump() {
     assert!((st.ang_vel - w0).norm() < 1e-12 * w0.norm(), "{:?}", st.ang_vel);
     assert!((st.vel - (v0 + w0.cross(&(st.pos - x0)))).norm() < 1e-12, "{:?}", st.vel);
 }
+
+#[test]
+fn member_orientations_turn_with_the_clump() {
+    let mut s = spinning_clump();
+    let id = s.clumps[0] as usize;
+    let members = s.bodies[id].shape.as_clump().unwrap().members.clone();
+    let q0 = s.bodies[id].state.ori;
+    let m0: Vec<Quat> = members.iter().map(|&m| s.bodies[m as usize].state.ori).collect();
+    s.run(3000).unwrap();
+    let dq = s.bodies[id].state.ori * q0.inverse();
+    for (k, &m) in members.iter().enumerate() {
+        let dm = s.bodies[m as usize].state.ori * m0[k].inverse();
+        assert!(dm.angle_to(&dq) < 1e-12, "member {m} turned differently");
+    }
+    assert!(dq.angle() > 0.5, "the clump turned ({} rad)", dq.angle());
+}
+
+#[test]
+fn two_clumps_colliding_off_axis_keep_momentum_and_angular_momentum() {
+    let mut s: Scene<D3> = Scene::new();
+    let m = frict(&mut s);
+    let mut ids = vec![];
+    for (k, (c, v)) in [(Vec3::new(0.0, 0.0, 0.0), 0.2), (Vec3::new(0.05, 0.012, 0.004), -0.3)].iter().enumerate() {
+        let a = s.add_sphere(*c, 0.01, m).unwrap();
+        let b = s.add_sphere(c + Vec3::new(0.0, 0.012, 0.003 * k as Real), 0.008, m).unwrap();
+        let id = s.clump_bodies(&[a.0, b.0], 0).unwrap().0;
+        s.bodies[id].state.vel = Vec3::new(*v, 0.0, 0.0);
+        ids.push(id);
+    }
+    s.use_standard_engines(0.0, [0.0; 3]).unwrap();
+    s.dt = 1e-5;
+    let mom = |s: &Scene<D3>| sudodem::measure::momentum(s);
+    let ang = |s: &Scene<D3>| sudodem::measure::angular_momentum(s, &Vec3::zeros());
+    let (p0, l0) = (mom(&s), ang(&s));
+    let mut touched = false;
+    for _ in 0..100 {
+        s.run(100).unwrap();
+        touched |= s.interactions.count_real() > 0;
+    }
+    let (p1, l1) = (mom(&s), ang(&s));
+    assert!(touched, "they collided");
+    // they collided off their axes: both spin now
+    assert!(ids.iter().all(|&c| s.bodies[c].state.ang_vel.norm() > 0.1));
+    assert!((p1 - p0).norm() < 1e-12 * p0.norm().max(1e-3), "momentum {p0:?} -> {p1:?}");
+    assert!((l1 - l0).norm() < 1e-6 * l0.norm().max(1e-6), "angular momentum {l0:?} -> {l1:?}");
+}

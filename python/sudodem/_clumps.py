@@ -51,6 +51,8 @@ def replace_by_clumps(bodies, ctList, amounts, discretization=0, seed=None):
     fr = [float(a) for a in amounts]
     if any(not (0.0 <= a <= 1.0) for a in fr) or sum(fr) > 1.0 + 1e-12:
         raise ValueError(f"replaceByClumps: amounts = {fr} must be fractions in [0, 1] adding up to at most 1")
+    if any(isinstance(b.shape, _core.Disk) for b in bodies):
+        raise ValueError("replaceByClumps replaces 3D spheres: in 2D clump disks with appendClumped")
     spheres = [b for b in bodies if isinstance(b.shape, _core.Sphere) and b.isStandalone and b.dynamic]
     n = len(spheres)
     counts = [int(math.floor(a * n + 1e-9)) for a in fr]
@@ -71,13 +73,17 @@ def replace_by_clumps(bodies, ctList, amounts, discretization=0, seed=None):
             scale = (4.0 / 3.0 * math.pi * r ** 3 / v) ** (1.0 / 3.0)
             rot = _random_rotation(rng)
             centre, vel, mat, mask = tuple(s.state.pos), tuple(s.state.vel), s.material, s.mask
-            bodies.erase(s.id)
+            omega = tuple(s.state.angVel)
             members = []
             for rr, p in zip(t.relRadii, t.relPositions):
                 d = [scale * (p[q] - c[q]) for q in range(3)]
                 w = [sum(rot[i][j] * d[j] for j in range(3)) for i in range(3)]
                 m = utils.sphere(tuple(centre[q] + w[q] for q in range(3)), scale * rr, material=mat, mask=mask)
-                m.state.vel = vel
+                # the sphere's rigid motion: v + ω × r
+                m.state.vel = tuple(vel[0 + q] + (omega[(q + 1) % 3] * w[(q + 2) % 3] - omega[(q + 2) % 3] * w[(q + 1) % 3])
+                                    for q in range(3))
+                m.state.angVel = omega
                 members.append(m)
+            bodies.erase(s.id)
             out.append(bodies.appendClumped(members, discretization))
     return out

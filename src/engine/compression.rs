@@ -546,13 +546,10 @@ pub const RECORD_HEADER: &str = "# iter time ex ey ez ev sx sy sz p q e Z unbala
 /// Void ratio of the box `size` (V_box / V_solid − 1, exact particle volumes) and coordination
 /// number 2C/N of the particles.
 fn void_ratio_and_coordination<D: Space>(ctx: &StepContext<'_, D>, size: &[Real; 3]) -> (Real, Real) {
-    let particle = |i: u32| {
-        let b = &ctx.bodies[i as usize];
-        !b.erased && !b.shape.kind().is_boundary()
-    };
+    let particle = |i: u32| crate::measure::is_particle(&ctx.bodies[i as usize]);
     let mut vs = 0.0;
     let mut n = 0usize;
-    for b in ctx.bodies.iter().filter(|b| !b.erased && !b.shape.kind().is_boundary()) {
+    for b in ctx.bodies.iter().filter(|b| crate::measure::is_particle(b)) {
         vs += b.shape.particle_volume();
         n += 1;
     }

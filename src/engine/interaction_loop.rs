@@ -439,8 +439,9 @@ fn update_interaction<D: Space>(
     };
     // (a clump member moves with its clump's mass: the damping ratio refers to it)
     let mass_of = |b: &Body<D>| b.clump.map_or(b.state.mass, |c| bodies[c as usize].state.mass);
+    let dyn_of = |b: &Body<D>| b.clump.map_or(b.dynamic, |c| bodies[c as usize].dynamic);
     let (ma, mb) = (mass_of(b1), mass_of(b2));
-    let m_eff = match (b1.dynamic, b2.dynamic) {
+    let m_eff = match (dyn_of(b1), dyn_of(b2)) {
         (true, true) => ma * mb / (ma + mb),
         (true, false) => ma,
         (false, true) => mb,

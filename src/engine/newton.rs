@@ -84,7 +84,7 @@ impl NewtonIntegrator {
             }
         }
         // Clumps: the members' forces and torques about the clump's centre, summed in order.
-        crate::clump::gather_forces(scene.bodies, scene.clumps, &mut scene.forces.fb);
+        let gathered = crate::clump::gather_forces(scene.bodies, scene.clumps, &mut scene.forces.fb);
         let forces = &scene.forces.fb;
         // Aspherical rotation costs ~10× a sphere's update: split smaller scenes too.
         let threshold = if scene.bodies.len() < 1024 && scene.bodies.iter().any(|b| b.aspherical) { 256 } else { 1024 };
@@ -251,6 +251,7 @@ impl NewtonIntegrator {
             }
             scene.energy.viscous += ev;
         }
+        crate::clump::release_forces::<D>(scene.clumps, &gathered, &mut scene.forces.fb);
         Ok(())
     }
 }
@@ -268,12 +269,17 @@ fn mean_field_relative_velocity<D: Space>(
 ) -> crate::math::Vec3 {
     let mut rel = if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { crate::math::Vec3::zeros() };
     if homo {
+        // (a clump member follows the cell with its clump's centre)
+        let follows = |b: &crate::body::Body<D>| match b.clump {
+            Some(k) => bodies[k as usize].dynamic.then(|| to3(&bodies[k as usize].state.pos)),
+            None => b.dynamic.then(|| to3(&b.state.pos)),
+        };
         let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-        if b2.dynamic {
-            rel += to3(&b2.state.pos);
+        if let Some(x) = follows(b2) {
+            rel += x;
         }
-        if b1.dynamic {
-            rel -= to3(&b1.state.pos);
+        if let Some(x) = follows(b1) {
+            rel -= x;
         }
     }
     l_grad * rel

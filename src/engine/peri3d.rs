@@ -154,9 +154,10 @@ pub fn affine_stiffness<D: Space>(
     for i in interactions.list.iter() {
         let Some(c) = i.contact.as_deref() else { continue };
         let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+        let centre = |b: &crate::body::Body<D>| b.clump.map_or(b.state.pos, |k| bodies[k as usize].state.pos);
         let image =
-            to3(&b2.state.pos) + if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { Vec3::zeros() };
-        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
+            to3(&centre(b2)) + if i.cell_dist != [0; 3] { cell.shift_vector(&i.cell_dist) } else { Vec3::zeros() };
+        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { centre(b1) };
         let l = image - to3(&from);
         let n = to3(&c.geom.normal);
         let (kn, ks) = (c.phys.kn, c.phys.ks);

@@ -121,8 +121,9 @@ pub fn cell_stress<D: Space>(
         let Some(c) = i.contact.as_deref() else { continue };
         let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
         let shift: D::V = if i.cell_dist != [0; 3] { from3(&cell.shift_vector(&i.cell_dist)) } else { D::V::zero() };
-        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
-        let l = b2.state.pos + shift - from;
+        let centre = |b: &crate::body::Body<D>| b.clump.map_or(b.state.pos, |k| bodies[k as usize].state.pos);
+        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { centre(b1) };
+        let l = centre(b2) + shift - from;
         let f = c.force_on_2();
         for a in 0..n {
             for b in 0..n {

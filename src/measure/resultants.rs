@@ -99,10 +99,11 @@ pub fn forces_on_plane<D: Space>(scene: &Scene<D>, point: &D::V, normal: &D::V) 
 }
 
 /// Linear momentum `Σ m v` of the bodies that are not erased (YADE's `momentum`; non-dynamic
-/// bodies count with their mass and prescribed velocity).
+/// bodies count with their mass and prescribed velocity; a clump counts, not its members).
 pub fn momentum<D: Space>(scene: &Scene<D>) -> D::V {
     let mut p = D::V::zero();
-    for b in scene.bodies.iter().filter(|b| !b.erased) {
+    // (clump members ride with their clump, which counts for them)
+    for b in scene.bodies.iter().filter(|b| !b.erased && b.clump.is_none()) {
         p += b.state.vel * b.state.mass;
     }
     p
@@ -113,7 +114,7 @@ pub fn momentum<D: Space>(scene: &Scene<D>) -> D::V {
 /// body's principal frame, rotated by its orientation; a scalar in 2D).
 pub fn angular_momentum<D: Space>(scene: &Scene<D>, origin: &D::V) -> D::A {
     let mut l = D::A::zero();
-    for b in scene.bodies.iter().filter(|b| !b.erased) {
+    for b in scene.bodies.iter().filter(|b| !b.erased && b.clump.is_none()) {
         let st = &b.state;
         l += <D as Dim>::cross(&(st.pos - *origin), &(st.vel * st.mass)) + st.angular_momentum();
     }

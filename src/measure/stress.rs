@@ -4,6 +4,7 @@
 //! (module docs of [`crate::measure`]).
 
 use super::{add_outer, is_particle, volume_or_box, ParticleVolume, Tensor};
+use crate::body::Body;
 use crate::interaction::{Contact, Interaction};
 use crate::math::{Linear, Real};
 use crate::scene::Scene;
@@ -19,8 +20,11 @@ pub(crate) fn contacts_with_branch<'a, D: Space>(
     scene.interactions.list.iter().filter_map(move |i| {
         let c = i.contact.as_deref()?;
         let (b1, b2) = (&scene.bodies[i.id1 as usize], &scene.bodies[i.id2 as usize]);
-        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { b1.state.pos };
-        Some((i, c, b2.state.pos + scene.image_shift(i) - from))
+        // (a clump member's end of the branch is its clump's centre: the stress the rigid clump
+        // carries inside counts)
+        let centre = |b: &Body<D>| b.clump.map_or(b.state.pos, |k| scene.bodies[k as usize].state.pos);
+        let from = if b1.shape.kind().is_boundary() { c.geom.contact_point } else { centre(b1) };
+        Some((i, c, centre(b2) + scene.image_shift(i) - from))
     })
 }
 

@@ -30,13 +30,6 @@ impl PyClump {
         let b = self.body.borrow(py);
         body_do!(b, py, body, D => members_of(&*body).ok_or_else(|| PyTypeError::new_err("not a clump")))
     }
-    /// Display colour (the members are drawn with theirs).
-    #[getter]
-    fn color(&self, py: Python<'_>) -> PyResult<(f64, f64, f64)> {
-        let b = self.body.borrow(py);
-        let c = body_do!(b, py, body, D => Ok::<_, PyErr>(body.shape.color()))?;
-        Ok((c[0], c[1], c[2]))
-    }
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         Ok(format!("<Clump of {} members>", self.members(py)?.len()))
     }
@@ -45,7 +38,7 @@ impl PyClump {
 fn disc_arg(v: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
     match v {
         None => Ok(0),
-        Some(v) => Ok(super::values::arg_int(v, "discretization", 0, 100_000)? as usize),
+        Some(v) => Ok(super::values::arg_int(v, "discretization", 0, 2000)? as usize),
     }
 }
 
@@ -140,8 +133,10 @@ impl super::containers::BodyContainer {
         clumpId: &Bound<'_, PyAny>,
         discretization: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
-        let ids: Vec<usize> = match ids.extract::<Vec<i64>>() {
-            Ok(v) => v.into_iter().map(|x| x.max(0) as usize).collect(),
+        let ids: Vec<usize> = match ids.try_iter() {
+            Ok(it) => it
+                .map(|x| Ok(super::values::arg_int(&x?, "ids", 0, u32::MAX as i64)? as usize))
+                .collect::<PyResult<_>>()?,
             Err(_) => vec![super::values::arg_int(ids, "ids", 0, u32::MAX as i64)? as usize],
         };
         let c = super::values::arg_int(clumpId, "clumpId", 0, u32::MAX as i64)? as usize;

@@ -122,6 +122,7 @@ shape_display!(super::gjk::PyFacet);
 shape_display!(super::capsule::PyCapsule);
 shape_display!(super::superellipse::PySuperellipse);
 shape_display!(super::fwall::PyFwall);
+shape_display!(super::clump::PyClump);
 serializable!(super::body::PyBody);
 serializable!(super::body::PyState);
 serializable!(super::material::PyMaterial);

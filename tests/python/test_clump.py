@@ -250,3 +250,68 @@ def test_2d_clump_of_overlapping_superellipses_weighs_their_union():
     area = np.count_nonzero(ins_a | ins_b) * h
     assert O2.bodies[cid].state.mass == pytest.approx(rho_a * area, rel=2e-3)
     assert O2.bodies[cid].state.mass < a.state.mass + b.state.mass
+
+
+def test_three_off_axis_spheres_against_a_voxel_integral():
+    import numpy as np
+    O.reset()
+    rho = 1000.0
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=rho))
+    cs = [(0.0, 0.0, 0.0), (0.011, 0.006, 0.003), (0.002, 0.012, -0.007)]
+    rs = [0.01, 0.008, 0.007]
+    cid, ids = O.bodies.appendClumped([utils.sphere(c, r, material=mat) for c, r in zip(cs, rs)], discretization=200)
+    # numpy voxels (independent of the clump code): mass, centre, inertia tensor
+    n = 200
+    lo, hi = np.array([-0.011, -0.011, -0.015]), np.array([0.02, 0.021, 0.012])
+    h = (hi - lo) / n
+    g = [lo[k] + (np.arange(n) + 0.5) * h[k] for k in range(3)]
+    X, Y, Z = np.meshgrid(*g, indexing="ij")
+    inside = np.zeros(X.shape, bool)
+    for c, r in zip(cs, rs):
+        inside |= (X - c[0]) ** 2 + (Y - c[1]) ** 2 + (Z - c[2]) ** 2 <= r * r
+    dv = rho * h.prod()
+    m = inside.sum() * dv
+    P = np.stack([X[inside], Y[inside], Z[inside]], axis=1)
+    cen = P.mean(axis=0)
+    D = P - cen
+    J = D.T @ D * dv
+    I = np.trace(J) * np.eye(3) - J
+    st = O.bodies[cid].state
+    assert st.mass == pytest.approx(m, rel=2e-3)
+    assert list(st.pos) == pytest.approx(list(cen), abs=2e-5)
+    q = st.ori
+    R = np.array([[q.toRotationMatrix()[i, j] for j in range(3)] for i in range(3)])
+    T = R @ np.diag(list(st.inertia)) @ R.T
+    assert np.abs(T - I).max() < 5e-3 * np.abs(I).max()
+
+
+def test_unbalanced_force_of_a_clump_resting_under_gravity_engine():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, poisson=0.5, frictionAngle=0.5, density=1000))
+    O.bodies.append(utils.wall(0, axis=2, sense=1, material=mat))
+    O.bodies.appendClumped([utils.sphere((0, 0, 0.011), 0.01, material=mat), utils.sphere((0.015, 0, 0.011), 0.01, material=mat)])
+    O.engines = _engines(gravity=(0, 0, 0), damping=0.5) + [sudodem.GravityEngine(gravity=(0, 0, -9.81))]
+    O.engines = O.engines[:3] + [O.engines[4], O.engines[3]]
+    O.dt = 2e-5
+    O.run(20000, True)
+    assert utils.unbalancedForce() < 0.02
+
+
+def test_update_keeps_what_the_user_set_on_the_clump():
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, 0), 0.01, material=mat), utils.sphere((0.015, 0, 0), 0.01, material=mat)])
+    c = O.bodies[cid]
+    c.dynamic = False
+    c.state.blockedDOFs = "xyZ"
+    O.bodies.updateClumpProperties()
+    c = O.bodies[cid]
+    assert c.dynamic is False and c.state.blockedDOFs == "xyZ"
+    extra = O.bodies.append(utils.sphere((0.05, 0, 0), 0.01, material=mat))
+    with pytest.raises(Exception, match="twice"):
+        O.bodies.addToClump([extra, extra], cid)
+    with pytest.raises(Exception, match="already in clump"):
+        O.bodies.addToClump([ids[0]], cid)
+    assert list(O.bodies[cid].shape.members) == ids and all(O.bodies[i].clumpId == cid for i in ids)
+    with pytest.raises(ValueError, match="ids"):
+        O.bodies.addToClump([-3], cid)
