@@ -48,7 +48,7 @@ pub struct MemberMass<'a> {
     /// World box.
     pub hi: Vec3,
     /// Point inside test.
-    pub inside: Box<dyn Fn(&Vec3) -> bool + 'a>,
+    pub inside: crate::space::InsideTest<'a>,
     /// Density (mass over volume, area in 2D).
     pub density: Real,
 }

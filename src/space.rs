@@ -9,6 +9,9 @@ use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
 use crate::shape::{ParticleVolume, Shape2, Shape3, ShapeSet};
 use nalgebra::UnitComplex;
 
+/// A point-inside test of a shape (points of the 3D embedding).
+pub type InsideTest<'a> = Box<dyn Fn(&Vec3) -> bool + 'a>;
+
 /// A dimension with its shapes and kinematics: what bodies, engines and scenes are generic over.
 /// The conversions to 3D (z = 0, rotations about z in 2D) serve the code written once in 3D
 /// terms (clump mass properties).
@@ -29,7 +32,7 @@ pub trait Space: Kinematics {
     fn ang_from3(v: &Vec3) -> Self::A;
     /// The inside test of a particle's shape, for points of the 3D embedding (z = 0 in 2D);
     /// always false for boundaries and clumps.
-    fn point_inside(b: &Body<Self>) -> Box<dyn Fn(&Vec3) -> bool + '_>;
+    fn point_inside(b: &Body<Self>) -> InsideTest<'_>;
 }
 
 impl Space for D3 {
@@ -52,7 +55,7 @@ impl Space for D3 {
     fn ang_from3(v: &Vec3) -> Vec3 {
         *v
     }
-    fn point_inside(b: &Body<D3>) -> Box<dyn Fn(&Vec3) -> bool + '_> {
+    fn point_inside(b: &Body<D3>) -> InsideTest<'_> {
         crate::utils::point_inside(b).unwrap_or_else(|| Box::new(|_| false))
     }
 }
@@ -77,7 +80,7 @@ impl Space for D2 {
     fn ang_from3(v: &Vec3) -> Real {
         v.z
     }
-    fn point_inside(b: &Body<D2>) -> Box<dyn Fn(&Vec3) -> bool + '_> {
+    fn point_inside(b: &Body<D2>) -> InsideTest<'_> {
         let st = &b.state;
         match &b.shape {
             Shape2::Disk(s) => {

@@ -133,7 +133,7 @@ pub fn wall2(position: Real, axis: usize, sense: i32, mat: usize) -> Result<Body
 /// The inside test of a 3D particle's shape for world points: spheres, superellipsoids and
 /// poly-superellipsoids (inside–outside function of Eqs. 6–8 ≤ 1), GJK particles and capsules
 /// (the kernel's distance to the point at most the margin); `None` for walls, facets and clumps.
-pub fn point_inside(b: &crate::body::Body<D3>) -> Option<Box<dyn Fn(&Vec3) -> bool + '_>> {
+pub fn point_inside(b: &crate::body::Body<D3>) -> Option<crate::space::InsideTest<'_>> {
     use crate::shape::Solid;
     Some(match &b.shape {
         Shape3::Sphere(s) => {
