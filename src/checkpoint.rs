@@ -28,7 +28,7 @@ pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// periodic controllers) and SudoDEM2D's `FrictMat(Kn, Ks)` (the Hertz–Mindlin state and the 2D
 /// superellipses had already changed the layout of version-3 files without a new number: files of
 /// those builds are refused as version 3 like the older ones); version 5 `Peri3dController` and
-/// the energy `velGradWork`. Older files cannot be read by
+/// the energy `velGradWork`, clumps (`Body::clump`, the `Clump` shape, `Scene::clumps`). Older files cannot be read by
 /// this build (postcard is not self-describing, so a changed layout is a new version).
 pub const FORMAT_VERSION: u32 = 5;
 /// Oldest format version this build reads.
@@ -140,10 +140,26 @@ fn validate_loaded<D: Space>(s: &Scene<D>) -> Result<(), SimError> {
     for (k, m) in s.materials.iter().enumerate() {
         m.validate().map_err(|e| SimError::Invalid(format!("material #{k}: {e}")))?;
     }
+    // clumps: every listed clump is a clump body whose members exist and name it, and back
+    for &c in &s.clumps {
+        let cl = s.bodies.get(c as usize).and_then(|b| b.shape.as_clump());
+        let Some(cl) = cl else { return Err(SimError::Invalid(format!("clump #{c} is not a clump body"))) };
+        if cl.members.len() != cl.rel_pos.len() || cl.members.len() != cl.rel_ori.len() {
+            return Err(SimError::Invalid(format!("clump #{c}: member poses do not match its members")));
+        }
+        if cl.members.iter().any(|&m| s.bodies.get(m as usize).map(|b| b.clump) != Some(Some(c))) {
+            return Err(SimError::Invalid(format!("clump #{c}: a member is missing or names another clump")));
+        }
+    }
     for (k, b) in s.bodies.iter().enumerate() {
         let bad = |what: String| SimError::Invalid(format!("body #{k}: {what}"));
         if b.id != k {
             return Err(bad(format!("stored id {}", b.id)));
+        }
+        if let Some(c) = b.clump {
+            if !s.clumps.contains(&c) {
+                return Err(bad(format!("member of #{c}, which is not a clump")));
+            }
         }
         if b.erased {
             continue;

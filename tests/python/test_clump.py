@@ -315,3 +315,15 @@ def test_update_keeps_what_the_user_set_on_the_clump():
     assert list(O.bodies[cid].shape.members) == ids and all(O.bodies[i].clumpId == cid for i in ids)
     with pytest.raises(ValueError, match="ids"):
         O.bodies.addToClump([-3], cid)
+
+
+def test_pov_export_draws_the_members(tmp_path):
+    O.reset()
+    mat = O.materials.append(sudodem.FrictMat(young=1e6, density=1000))
+    O.bodies.appendClumped([utils.sphere((0, 0, 0), 0.01, material=mat), utils.sphere((0.015, 0, 0), 0.01, material=mat)])
+    f = tmp_path / "c.pov"
+    assert sudodem.pov.export(str(f)) == 2                                   # the two members
+    assert f.read_text().count("sphere {") == 2
+    c = O.bodies[2].shape
+    c.color = (1, 0, 0)
+    assert tuple(c.color) == (1, 0, 0) and c.wire in (True, False)

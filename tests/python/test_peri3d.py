@@ -12,6 +12,8 @@ import sudodem
 from sudodem import O, utils, sphere
 from sudodem.minieigen import Vector6
 
+from test_periodic import _peri_spheres   # n polydisperse spheres at random in a periodic cell
+
 
 def _np(m):
     return np.array([[m[i, j] for j in range(3)] for i in range(3)])
@@ -28,19 +30,6 @@ def _engines(ctrl, before_newton=True):
                                  [sudodem.Law2_ScGeom_FrictPhys_CundallStrack()])]
     n = sudodem.NewtonIntegrator(damping=0.3)
     return e + ([ctrl, n] if before_newton else [n, ctrl])
-
-
-def _random_spheres(n, phi, seed, friction):
-    """n polydisperse spheres at random positions in a periodic cell of solid fraction phi."""
-    rng = np.random.default_rng(seed)
-    radii = rng.uniform(0.8e-3, 1.2e-3, n)
-    side = (np.sum(4 / 3 * np.pi * radii ** 3) / phi) ** (1 / 3)
-    O.reset()
-    O.periodic = True
-    O.cell.setBox(side, side, side)
-    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=friction, density=2650))
-    for r in radii:
-        O.bodies.append(sphere(tuple(rng.uniform(0, side, 3)), float(r), material=mat))
 
 
 def _gas():
@@ -142,7 +131,7 @@ def test_elastic_cubic_lattice_under_mixed_control_gives_the_analytic_stress():
 
 @pytest.mark.parametrize("before_newton", [True, False])
 def test_frictional_packing_holds_its_lateral_stress_while_strained_axially(before_newton):
-    _random_spheres(250, 0.45, seed=3, friction=math.atan(0.3))
+    _peri_spheres(250, 0.45, seed=3, mu=0.3)
     done = []
     builtins._iso3 = lambda: done.append(O.iter)
     iso = sudodem.PeriIsoCompressor(stresses=[-1e5], maxUnbalanced=1e-2, maxStrainRate=20, doneHook="_iso3()")
@@ -285,7 +274,7 @@ def test_energy_balance_with_a_floor_wall_in_a_deforming_cell():
 
 
 def test_energy_total_is_constant_in_a_sheared_frictional_packing():
-    _random_spheres(200, 0.62, seed=5, friction=0.4)
+    _peri_spheres(200, 0.62, seed=5, mu=math.tan(0.4))
     O.engines = _engines(sudodem.PyRunner(command="pass", iterPeriod=1000))
     O.dt = 1e-6
     O.run(3000, True)              # the overlapping random packing relaxes (damped) first
