@@ -327,3 +327,37 @@ def test_pov_export_draws_the_members(tmp_path):
     c = O.bodies[2].shape
     c.color = (1, 0, 0)
     assert tuple(c.color) == (1, 0, 0) and c.wire in (True, False)
+
+
+def test_clumps_in_a_periodic_cell_are_compressed_to_a_stress():
+    import builtins
+    import numpy as np
+    O.reset()
+    rng = np.random.default_rng(9)
+    side = 0.03
+    O.periodic = True
+    O.cell.setBox(side, side, side)
+    mat = O.materials.append(sudodem.FrictMat(young=2e8, poisson=0.5, frictionAngle=0.3, density=2650))
+    r = 1e-3
+    for k in range(120):
+        c = rng.uniform(0, side, 3)
+        a = rng.normal(size=3)
+        a *= 1.2e-3 / np.linalg.norm(a)
+        O.bodies.appendClumped([utils.sphere(tuple(c - a / 2), r, material=mat), utils.sphere(tuple(c + a / 2), 0.8 * r, material=mat)])
+    done = []
+    builtins._clump_iso = lambda: done.append((O.iter, iso.sigma, utils.getStress(O.cell.volume)))
+    iso = sudodem.PeriIsoCompressor(stresses=[-1e5], maxUnbalanced=2e-2, maxStrainRate=20, doneHook="_clump_iso()")
+    O.engines = _engines(gravity=(0, 0, 0)) + [iso]
+    O.dt = 1e-6
+    for _ in range(60):
+        O.run(2000, True)
+        if done:
+            break
+    assert done and done[0][1] == pytest.approx(-1e5, rel=2e-3)
+    real = [i for i in O.interactions if i.isReal]
+    assert any(any(i.cellDist) for i in real)
+    assert not any(O.bodies[i.id1].clumpId == O.bodies[i.id2].clumpId for i in real)
+    # the Love–Weber stress (branch vectors from the clumps' centres, through the faces) is the
+    # controller's when the hook ran
+    s = done[0][2]
+    assert (s[0, 0] + s[1, 1] + s[2, 2]) / 3 == pytest.approx(done[0][1], rel=1e-9)
