@@ -526,22 +526,21 @@ pub fn release_forces<D: Space>(clumps: &[u32], gathered: &[(D::V, D::A)], fb: &
 
 /// Place the members of every clump at their poses in its frame, with the rigid-body velocity.
 pub fn update_members<D: Space>(bodies: &mut [Body<D>], clumps: &[u32]) {
+    // (no allocation in the step: each member's pose is read from its clump by index)
     for &c in clumps {
-        let (pos, ori, vel, w, members) = {
-            let cb = &bodies[c as usize];
-            let Some(cl) = cb.shape.as_clump() else { continue };
-            let st = &cb.state;
-            let m: Vec<(u32, D::V, D::R)> =
-                cl.members.iter().zip(&cl.rel_pos).zip(&cl.rel_ori).map(|((&m, p), o)| (m, *p, *o)).collect();
-            (st.pos, st.ori, st.vel, st.ang_vel, m)
-        };
-        for (m, rp, ro) in members {
-            let st = &mut bodies[m as usize].state;
-            let r = D::rotate(&ori, &rp);
-            st.pos = pos + r;
-            st.ori = D::quat_to_rot(&(D::rot_to_quat(&ori) * D::rot_to_quat(&ro)));
-            st.vel = vel + D::ang_cross(&w, &r);
-            st.ang_vel = w;
+        let c = c as usize;
+        let n = bodies[c].shape.as_clump().map_or(0, |cl| cl.members.len());
+        let st = bodies[c].state.clone();
+        let q = D::rot_to_quat(&st.ori);
+        for k in 0..n {
+            let Some(cl) = bodies[c].shape.as_clump() else { break };
+            let (m, rp, ro) = (cl.members[k] as usize, cl.rel_pos[k], cl.rel_ori[k]);
+            let ms = &mut bodies[m].state;
+            let r = D::rotate(&st.ori, &rp);
+            ms.pos = st.pos + r;
+            ms.ori = D::quat_to_rot(&(q * D::rot_to_quat(&ro)));
+            ms.vel = st.vel + D::ang_cross(&st.ang_vel, &r);
+            ms.ang_vel = st.ang_vel;
         }
     }
 }
