@@ -28,11 +28,12 @@ pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// periodic controllers) and SudoDEM2D's `FrictMat(Kn, Ks)` (the Hertz–Mindlin state and the 2D
 /// superellipses had already changed the layout of version-3 files without a new number: files of
 /// those builds are refused as version 3 like the older ones); version 5 `Peri3dController` and
-/// the energy `velGradWork`, clumps (`Body::clump`, the `Clump` shape, `Scene::clumps`). Older files cannot be read by
+/// the energy `velGradWork`, clumps (`Body::clump`, the `Clump` shape, `Scene::clumps`); version 6 the membranes
+/// (`Scene::fem`, the `TriElement` shape, `FEMdriver`). Older files cannot be read by
 /// this build (postcard is not self-describing, so a changed layout is a new version).
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 /// Oldest format version this build reads.
-pub const OLDEST_READABLE_VERSION: u32 = 5;
+pub const OLDEST_READABLE_VERSION: u32 = 6;
 const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]
@@ -114,8 +115,11 @@ pub fn load<D: Space>(bytes: &[u8]) -> Result<(Scene<D>, Vec<u8>), SimError> {
     }
     let mut raw = Vec::new();
     ZlibDecoder::new(payload).read_to_end(&mut raw).map_err(|e| corrupt(&format!("decompression: {e}")))?;
-    let v: In<D> = postcard::from_bytes(&raw).map_err(|e| corrupt(&format!("decoding: {e}")))?;
+    let mut v: In<D> = postcard::from_bytes(&raw).map_err(|e| corrupt(&format!("decoding: {e}")))?;
     validate_loaded(&v.scene).map_err(|e| corrupt(&format!("invalid content: {e}")))?;
+    // membrane triangles name existing nodes (placing them again gives the saved geometry)
+    let s = &mut v.scene;
+    D::place_elements(&mut s.bodies, &s.fem).map_err(|e| corrupt(&format!("invalid content: {e}")))?;
     Ok((v.scene, v.extra))
 }
 

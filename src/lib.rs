@@ -61,6 +61,7 @@ pub mod contact;
 pub mod diagnostics;
 pub mod engine;
 pub mod error;
+pub mod fem;
 pub mod forces;
 pub mod interaction;
 pub mod kinematics;

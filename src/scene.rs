@@ -62,6 +62,9 @@ pub struct Scene<D: Space> {
     /// Ids of the clump bodies ([`crate::clump`]), in creation order.
     #[serde(default)]
     pub clumps: Vec<u32>,
+    /// The membrane nodes (`O.nodes`, [`crate::fem`]).
+    #[serde(default)]
+    pub fem: crate::fem::FemState,
     /// `O.periodic`: the scene is periodic in [`Scene::cell`].
     pub periodic: bool,
     /// `O.cell`: the periodic cell (used when [`Scene::periodic`]).
@@ -90,6 +93,7 @@ impl<D: Space> Default for Scene<D> {
             bodies_version: 0,
             engine_cursor: 0,
             energy: EnergyTracker::default(),
+            fem: Default::default(),
             clumps: vec![],
             periodic: false,
             cell: crate::cell::Cell::new(D::N),
@@ -129,6 +133,11 @@ impl<D: Space> Scene<D> {
                 "material",
                 b.material,
                 &format!("must be the id of a material of the scene (0..{})", self.materials.len() as i64 - 1),
+            ));
+        }
+        if b.dynamic && b.shape.deforms() {
+            return Err(SimError::Invalid(
+                "dynamic = True: a membrane triangle cannot be dynamic (FEMdriver moves its nodes)".into(),
             ));
         }
         if b.dynamic {
@@ -273,6 +282,7 @@ impl<D: Space> Scene<D> {
             energy: &mut self.energy,
             cell: if self.periodic { Some(&mut self.cell) } else { None },
             clumps: &self.clumps,
+            fem: &mut self.fem,
             dt: self.dt,
             iter: self.iter,
             time: self.time,
@@ -285,9 +295,21 @@ impl<D: Space> Scene<D> {
     }
 
     /// Check what must hold before stepping.
-    fn validate_run(&self) -> Result<(), SimError> {
+    fn validate_run(&mut self) -> Result<(), SimError> {
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(SimError::range("dt", self.dt, "must be a finite number > 0"));
+        }
+        // FEMdriver reads the contact forces of the step: it must follow the interaction loop.
+        let pos = |f: fn(&Engine) -> bool| self.engines.iter().position(|e| !e.dead && f(&e.engine));
+        if let Some(k) = pos(|e| matches!(e, Engine::Fem(_))) {
+            if pos(|e| matches!(e, Engine::InteractionLoop(_))).is_some_and(|l| l > k) {
+                return Err(SimError::Invalid(format!(
+                    "O.engines: FEMdriver (engine {k}) must come after InteractionLoop (it distributes the contact forces of the step to the membrane nodes)"
+                )));
+            }
+        }
+        if std::mem::take(&mut self.fem.dirty) && self.engine_cursor == 0 {
+            D::place_elements(&mut self.bodies, &self.fem)?;
         }
         Ok(())
     }
@@ -409,6 +431,7 @@ impl<D: Space> Scene<D> {
                     Engine::PeriTriax(c) => c.run(&mut self.step_context(gravity)),
                     Engine::PeriIso(c) => c.run(&mut self.step_context(gravity)),
                     Engine::Peri3d(c) => c.run(&mut self.step_context(gravity)),
+                    Engine::Fem(d) => D::fem_step(d, &mut self.step_context(gravity)),
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {
@@ -544,6 +567,21 @@ impl<D: Space> Scene<D> {
         ];
         if self.periodic {
             e.push(("velGradWork", self.energy.vel_grad_work));
+        }
+        if !self.fem.nodes.is_empty() {
+            // the membranes: the nodes' kinetic energy, the triangles' strain energy and the
+            // nodes' potential in the FEMdriver's gravity
+            let d = self.engines.iter().find_map(|e| match &e.engine {
+                Engine::Fem(d) => Some(d),
+                _ => None,
+            });
+            let (el, pot) = match d {
+                Some(d) => (D::membrane_energy(d, &self.bodies, &self.fem), d.potential_energy(&self.fem)),
+                None => (0.0, 0.0),
+            };
+            e.push(("kinFEM", crate::engine::FemDriver::kinetic_energy(&self.fem)));
+            e.push(("elastFEM", el));
+            e.push(("gravFEM", pot));
         }
         e
     }

@@ -4,6 +4,9 @@
 
 use crate::body::Body;
 use crate::contact::NarrowPhase;
+use crate::engine::{FemDriver, StepContext};
+use crate::error::SimError;
+use crate::fem::FemState;
 use crate::kinematics::Kinematics;
 use crate::math::{Quat, Real, Vec2, Vec3, D2, D3};
 use crate::shape::{ParticleVolume, Shape2, Shape3, ShapeSet};
@@ -33,6 +36,15 @@ pub trait Space: Kinematics {
     /// The inside test of a particle's shape, for points of the 3D embedding (z = 0 in 2D);
     /// always false for boundaries and clumps.
     fn point_inside(b: &Body<Self>) -> InsideTest<'_>;
+    /// Velocity of the point `p` of a deforming body (a membrane triangle: the barycentric mean
+    /// of its nodes' velocities); `None` for rigid bodies.
+    fn deforming_point_velocity(b: &Body<Self>, p: &Self::V) -> Option<Self::V>;
+    /// Run the membrane driver (3D; an error in 2D, which has no membranes).
+    fn fem_step(d: &mut FemDriver, ctx: &mut StepContext<'_, Self>) -> Result<(), SimError>;
+    /// Place the membrane triangles on their nodes (3D; nothing in 2D).
+    fn place_elements(bodies: &mut [Body<Self>], fem: &FemState) -> Result<(), SimError>;
+    /// Strain energy stored in the membrane triangles (0 in 2D).
+    fn membrane_energy(d: &FemDriver, bodies: &[Body<Self>], fem: &FemState) -> Real;
 }
 
 impl Space for D3 {
@@ -58,9 +70,38 @@ impl Space for D3 {
     fn point_inside(b: &Body<D3>) -> InsideTest<'_> {
         crate::utils::point_inside(b).unwrap_or_else(|| Box::new(|_| false))
     }
+    #[inline]
+    fn deforming_point_velocity(b: &Body<D3>, p: &Vec3) -> Option<Vec3> {
+        match &b.shape {
+            Shape3::TriElement(t) => Some(t.point_velocity(&b.state.pos, p)),
+            _ => None,
+        }
+    }
+    fn fem_step(d: &mut FemDriver, ctx: &mut StepContext<'_, D3>) -> Result<(), SimError> {
+        d.run(ctx)
+    }
+    fn place_elements(bodies: &mut [Body<D3>], fem: &FemState) -> Result<(), SimError> {
+        crate::engine::place_elements(bodies, fem)
+    }
+    fn membrane_energy(d: &FemDriver, bodies: &[Body<D3>], fem: &FemState) -> Real {
+        d.elastic_energy(bodies, fem)
+    }
 }
 
 impl Space for D2 {
+    #[inline]
+    fn deforming_point_velocity(_: &Body<D2>, _: &Vec2) -> Option<Vec2> {
+        None
+    }
+    fn fem_step(_: &mut FemDriver, _: &mut StepContext<'_, D2>) -> Result<(), SimError> {
+        Err(SimError::Invalid("FEMdriver: membranes are 3D only (a 2D scene has no nodes or triangles)".into()))
+    }
+    fn place_elements(_: &mut [Body<D2>], _: &FemState) -> Result<(), SimError> {
+        Ok(())
+    }
+    fn membrane_energy(_: &FemDriver, _: &[Body<D2>], _: &FemState) -> Real {
+        0.0
+    }
     type Shape = Shape2;
     fn rot_to_quat(q: &UnitComplex<Real>) -> Quat {
         Quat::from_axis_angle(&Vec3::z_axis(), q.angle())

@@ -105,6 +105,27 @@ pub fn facet(vertices: [Vec3; 3], mat: usize) -> Result<Body<D3>, SimError> {
     Ok(b)
 }
 
+/// A membrane triangle (SudoDEM's `TriElement` body) on nodes `nodes` of `fem`, contact margin
+/// `half_thick` (non-dynamic: its nodes move it).
+pub fn tri_element(
+    fem: &crate::fem::FemState,
+    nodes: [u32; 3],
+    mat: usize,
+    half_thick: Real,
+) -> Result<Body<D3>, SimError> {
+    let pos = |n: u32| {
+        fem.nodes
+            .get(n as usize)
+            .map(|x| x.pos)
+            .ok_or_else(|| SimError::NotFound(format!("node {n}: the scene has {} nodes (O.nodes)", fem.nodes.len())))
+    };
+    let x = [pos(nodes[0])?, pos(nodes[1])?, pos(nodes[2])?];
+    let (t, c) = crate::shape::TriElement::new(nodes, &x, half_thick)?;
+    let mut b = Body::new(Shape3::from(t), mat, State { pos: c, ..Default::default() });
+    b.dynamic = false;
+    Ok(b)
+}
+
 /// An infinite wall (fixed, non-dynamic) at coordinate `position` along `axis`.
 pub fn wall<D: Space>(position: Real, axis: usize, sense: i32) -> Result<(Wall, State<D>), SimError> {
     check_finite("position", position)?;
@@ -158,7 +179,7 @@ pub fn point_inside(b: &crate::body::Body<D3>) -> Option<crate::space::InsideTes
                 o.status != crate::contact::gjk::GjkStatus::Separated && o.distance <= margin
             })
         }
-        Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) => return None,
+        Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) | Shape3::TriElement(_) => return None,
     })
 }
 

@@ -171,7 +171,7 @@ impl InsertionSortCollider {
                 return false;
             }
             let body = &bodies[b];
-            if let Some(r) = st.refs.get(b) {
+            if let Some(r) = st.refs.get(b).filter(|_| !body.shape.deforms()) {
                 // Cheap bound on how far any point of the body moved since the refresh.
                 let dp = (0..n).map(|k| (body.state.pos.get(k) - r.pos[k]).powi(2)).sum::<Real>().sqrt();
                 let moved = if r.radius > 0.0 { dp + r.radius * D::rot_chord(&body.state.ori, &r.ori) } else { dp };
@@ -242,6 +242,9 @@ impl InsertionSortCollider {
             }
             let Some(r) = st.refs.get(b) else { return true };
             let body = &bodies[b];
+            if body.shape.deforms() {
+                return true; // (no cheap bound on how a membrane triangle moved)
+            }
             let w = st.wraps.get(b).copied().unwrap_or([0; 3]);
             let corr = dh * crate::math::Vec3::new(w[0] as Real, w[1] as Real, w[2] as Real);
             let dp = (0..n).map(|k| (body.state.pos.get(k) - r.pos[k] - corr[k]).powi(2)).sum::<Real>().sqrt();

@@ -59,7 +59,9 @@ pub fn surface_curvature(shape: &Shape3, pose: &Pose, p: &Vec3) -> SurfaceCurvat
     let local = || pose.rot.transpose() * (p - pose.origin);
     match shape {
         Shape3::Sphere(s) => SurfaceCurvature::Isotropic(1.0 / s.radius),
-        Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) => SurfaceCurvature::Isotropic(0.0),
+        Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) | Shape3::TriElement(_) => {
+            SurfaceCurvature::Isotropic(0.0)
+        }
         Shape3::Superellipsoid(s) => principal(s.curvatures(&local()), shape.equivalent_radius().unwrap_or(1.0)),
         Shape3::PolySuperellipsoid(s) => principal(s.curvatures(&local()), shape.equivalent_radius().unwrap_or(1.0)),
         Shape3::GjkParticle(_) | Shape3::Capsule(_) => {

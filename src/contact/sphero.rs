@@ -16,7 +16,6 @@ use super::settings::SweptSettings;
 use super::support::Placed;
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
-use crate::shape::Shape3;
 use crate::shape::ShapeGeometry;
 
 /// Centre of pressure of the kernel of `b` pushed along `-c` against the plane through `on`
@@ -86,7 +85,7 @@ pub fn sphero_pair(
             }
             let c = -g.v / g.v.norm();
             let (mut p1, mut p2) = (g.pa + c * ma, g.pb - c * mb);
-            if let Shape3::Facet(f) = a.shape {
+            if let Some(f) = a.shape.facet_geometry() {
                 // A flat face of the particle on the facet: GJK's witness points are any pair of
                 // the two parallel faces; act at the centre of pressure instead (the kernel's
                 // boundary points weighted by how far they reach into the margin zone), which
@@ -102,13 +101,13 @@ pub fn sphero_pair(
         }
         _ => {
             // The kernels overlap.
-            if let Shape3::Facet(f) = a.shape {
+            if let Some(f) = a.shape.facet_geometry() {
                 let nf = a.rot * f.normal();
                 let c = if (b.centre - a.origin).dot(&nf) >= 0.0 { nf } else { -nf };
                 stats.support_calls += 1;
                 let pk = b.kernel_support(&-c);
                 let point2 = pk - c * mb;
-                let depth = (a.origin - pk).dot(&c) + mb;
+                let depth = (a.origin - pk).dot(&c) + mb + ma;
                 return (touch(c, point2 + c * depth, point2), stats);
             }
             stats.used_epa = true;

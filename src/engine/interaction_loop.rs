@@ -381,7 +381,12 @@ fn update_interaction<D: Space>(
     };
     let (s1, s2) = (&b1.state, state2);
     let c = t.contact_point;
-    let v1 = s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos));
+    // (a membrane triangle: the velocity of its material point under the contact)
+    let v1 = if k1.deforms_rank() {
+        D::deforming_point_velocity(b1, &c).unwrap_or(s1.vel)
+    } else {
+        s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos))
+    };
     let v2 = s2.vel + D::ang_cross(&s2.ang_vel, &(c - s2.pos));
     let rel = v2 - v1;
     let n = t.normal;

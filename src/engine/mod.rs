@@ -2,6 +2,7 @@
 
 mod compression;
 mod custom;
+mod fem_driver;
 mod interaction_loop;
 mod kinematic;
 mod newton;
@@ -12,6 +13,7 @@ mod periodic;
 pub use crate::collider::InsertionSortCollider;
 pub use compression::{CompressionEngine, CONSOLIDATED_FILE, RECORD_HEADER, WALL_NAMES};
 pub use custom::CustomEngine;
+pub use fem_driver::{element_ids, place_elements, FemDriver};
 pub use interaction_loop::InteractionLoop;
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
@@ -46,6 +48,8 @@ pub struct StepContext<'a, D: Space> {
     pub cell: Option<&'a mut crate::cell::Cell>,
     /// Ids of the clump bodies.
     pub clumps: &'a [u32],
+    /// The membrane nodes (`O.nodes`) and their forces.
+    pub fem: &'a mut crate::fem::FemState,
     /// Time step.
     pub dt: Real,
     /// Step number.
@@ -106,6 +110,8 @@ pub enum Engine {
     PeriIso(Box<PeriIsoCompressor>),
     /// `Peri3dController`: the six stress/strain components of a 3D periodic cell along paths.
     Peri3d(Box<Peri3dController>),
+    /// `FEMdriver`: moves the membrane nodes (3D).
+    Fem(Box<FemDriver>),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -142,6 +148,7 @@ impl EngineSlot {
             Engine::PeriTriax(_) => "PeriTriaxController",
             Engine::PeriIso(_) => "PeriIsoCompressor",
             Engine::Peri3d(_) => "Peri3dController",
+            Engine::Fem(_) => "FEMdriver",
         }
     }
 }

@@ -5,6 +5,7 @@ use crate::cell::{from3, to3, Mat3};
 use crate::error::SimError;
 use crate::math::{sign0, Linear, Real};
 use crate::parallel;
+use crate::shape::ShapeGeometry;
 use crate::space::Space;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -94,6 +95,9 @@ impl NewtonIntegrator {
                 return 0.0; // moved with its clump (below)
             }
             if !body.dynamic {
+                if body.shape.deforms() {
+                    return 0.0; // a membrane triangle follows its nodes (FEMdriver)
+                }
                 st.pos += st.vel * dt;
                 st.ori = D::integrate_rotation(&st.ori, &st.ang_vel, dt);
                 if !(st.pos.is_finite() && D::rot_is_finite(&st.ori)) {

@@ -59,6 +59,14 @@ pub enum GeomFunctor {
     FwallDisk,
     /// `Ig2_Fwall_Superellipse_SuperellipseGeom` (2D): a finite wall with a superellipse.
     FwallSuperellipse,
+    /// `Ig2_TriElement_Sphere_ScGeom`: a membrane triangle with a sphere.
+    TriElementSphere,
+    /// `Ig2_TriElement_PolySuperellipsoid_ScGeom`.
+    TriElementPolySuperellipsoid,
+    /// `Ig2_TriElement_Superquadrics_ScGeom` (an extension: SudoDEM lists the other three).
+    TriElementSuperquadrics,
+    /// `Ig2_TriElement_GJKParticle_ScGeom` (GJK particles and capsules).
+    TriElementGjkParticle,
 }
 
 /// Shapes with a smooth support map (solved by PCN/GJK/hybrid among each other).
@@ -98,6 +106,10 @@ impl GeomFunctor {
             GeomFunctor::WallSuperellipse => either(Wall, Superellipse),
             GeomFunctor::FwallDisk => either(Fwall, Disk),
             GeomFunctor::FwallSuperellipse => either(Fwall, Superellipse),
+            GeomFunctor::TriElementSphere => either(TriElement, Sphere),
+            GeomFunctor::TriElementPolySuperellipsoid => either(TriElement, PolySuperellipsoid),
+            GeomFunctor::TriElementSuperquadrics => either(TriElement, Superellipsoid),
+            GeomFunctor::TriElementGjkParticle => either(TriElement, GjkParticle) || either(TriElement, Capsule),
         }
     }
     /// The algorithm of the iterative functors (hybrid for the others, unused).
@@ -128,10 +140,14 @@ impl GeomFunctor {
             GeomFunctor::WallSuperellipse => "Ig2_Wall_Superellipse_SuperellipseGeom",
             GeomFunctor::FwallDisk => "Ig2_Fwall_Disk_ScGeom",
             GeomFunctor::FwallSuperellipse => "Ig2_Fwall_Superellipse_SuperellipseGeom",
+            GeomFunctor::TriElementSphere => "Ig2_TriElement_Sphere_ScGeom",
+            GeomFunctor::TriElementPolySuperellipsoid => "Ig2_TriElement_PolySuperellipsoid_ScGeom",
+            GeomFunctor::TriElementSuperquadrics => "Ig2_TriElement_Superquadrics_ScGeom",
+            GeomFunctor::TriElementGjkParticle => "Ig2_TriElement_GJKParticle_ScGeom",
         }
     }
     /// Every geometry functor (the iterative ones with the hybrid algorithm).
-    pub const ALL: [GeomFunctor; 18] = [
+    pub const ALL: [GeomFunctor; 22] = [
         GeomFunctor::SphereSphere,
         GeomFunctor::WallSphere,
         GeomFunctor::DiskDisk,
@@ -150,6 +166,10 @@ impl GeomFunctor {
         GeomFunctor::WallSuperellipse,
         GeomFunctor::FwallDisk,
         GeomFunctor::FwallSuperellipse,
+        GeomFunctor::TriElementSphere,
+        GeomFunctor::TriElementPolySuperellipsoid,
+        GeomFunctor::TriElementSuperquadrics,
+        GeomFunctor::TriElementGjkParticle,
     ];
     /// The functor a pair of kinds needs (for error messages).
     pub fn for_kinds(a: ShapeKind, b: ShapeKind) -> Option<GeomFunctor> {
@@ -198,6 +218,11 @@ pub enum PhysFunctor {
     /// `poisson` (`G`, `nu` of the `...Mat2` materials), the smaller friction angle, damping and
     /// rolling from the parameters.
     HertzMindlin(HertzFamily, MindlinParams),
+    /// `Ip2_RolFrictMat_{PolySuperellipsoidMat,SuperquadricsMat,GJKParticleMat}_FrictPhys`: a
+    /// membrane triangle's `RolFrictMat` with a particle's material: kn, ks the harmonic means of
+    /// the two materials' Kn, Ks; the friction angle the functor's `frictAngle` when given (not
+    /// NaN), else the smaller of the two.
+    Membrane(MaterialKind, Real),
 }
 
 /// Harmonic mean 2ab/(a+b) (0 when both are 0): the stiffness of two springs in series, doubled.
@@ -227,12 +252,17 @@ impl PhysFunctor {
                 HertzFamily::GjkParticle => "Ip2_GJKParticleMat2_GJKParticleMat2_HertzMindlinPhys",
                 HertzFamily::Superellipse => "Ip2_SuperellipseMat2_SuperellipseMat2_HertzMindlinPhys",
             },
+            PhysFunctor::Membrane(k, _) => match k {
+                MaterialKind::Superquadrics => "Ip2_RolFrictMat_SuperquadricsMat_FrictPhys",
+                MaterialKind::GjkParticle => "Ip2_RolFrictMat_GJKParticleMat_FrictPhys",
+                _ => "Ip2_RolFrictMat_PolySuperellipsoidMat_FrictPhys",
+            },
         }
     }
     /// Specificity rank when several functors accept a pair of materials (lower first).
     pub fn rank(self) -> u8 {
         match self {
-            PhysFunctor::RolFrict => 0,
+            PhysFunctor::RolFrict | PhysFunctor::Membrane(..) => 0,
             PhysFunctor::HertzMindlin(HertzFamily::Frict, _) => 2,
             PhysFunctor::HertzMindlin(..) => 1,
             PhysFunctor::PolySuperellipsoid => 3,
@@ -258,6 +288,9 @@ impl PhysFunctor {
             }
             PhysFunctor::Frict => true,
             PhysFunctor::RolFrict => a == MaterialKind::RolFrict && b == MaterialKind::RolFrict,
+            PhysFunctor::Membrane(k, _) => {
+                (a, b) == (MaterialKind::RolFrict, k) || (a, b) == (k, MaterialKind::RolFrict)
+            }
             PhysFunctor::Superquadrics
             | PhysFunctor::PolySuperellipsoid
             | PhysFunctor::GjkParticle
@@ -309,6 +342,11 @@ impl PhysFunctor {
             );
             p.hertz = Some(Box::new(HertzState::new(el, c, varying)));
             return p;
+        }
+        if let PhysFunctor::Membrane(_, phi) = self {
+            let ((kn1, ks1), (kn2, ks2)) = (m1.stiffness().unwrap_or((0.0, 0.0)), m2.stiffness().unwrap_or((0.0, 0.0)));
+            let tan = if phi.is_nan() { tan_phi } else { phi.tan() };
+            return ContactPhys::new(harmonic(kn1, kn2), harmonic(ks1, ks2), tan, betan, betas, None, radii);
         }
         if matches!(
             self,

@@ -121,6 +121,7 @@ mod sphere;
 mod superellipse;
 mod superellipsoid;
 pub mod traits;
+mod tri_element;
 mod wall;
 
 pub use capsule::{Capsule, CapsuleSpec};
@@ -138,6 +139,7 @@ pub use sphere::Sphere;
 pub use superellipse::Superellipse;
 pub use superellipsoid::{PrincipalCurvatures, Superellipsoid, SuperellipsoidSpec, EPS_MAX, EPS_MIN};
 pub use traits::{solid_aabb, ContactClass, Convex3, ShapeGeometry, Solid, SupportMap};
+pub use tri_element::TriElement;
 pub use wall::Wall;
 
 use crate::bounding_volume::Aabb;
@@ -206,12 +208,19 @@ shape_kinds! {
     Fwall => "Fwall", "Bo1_Fwall_Aabb", boundary: true;
     /// A clump (3D and 2D): the rigid union of its member bodies; no geometry of its own.
     Clump => "Clump", "(none: clumps are not bounded)", boundary: false;
+    /// A membrane triangle (3D): a constant-strain triangle on three nodes (Section 3.3).
+    TriElement => "TriElement", "Bo1_TriElement_Aabb", boundary: true;
 }
 
 impl ShapeKind {
     /// Dense index in `0..COUNT`.
     pub fn index(self) -> usize {
         self as usize
+    }
+    /// Is it a kind whose bodies deform (membrane triangles; always body 1 of their pairs)?
+    #[inline]
+    pub fn deforms_rank(self) -> bool {
+        self == ShapeKind::TriElement
     }
     /// Rank deciding which body of a pair is body 1 (lower rank first): boundaries first.
     pub fn first_rank(self) -> u8 {
@@ -284,6 +293,10 @@ macro_rules! shapes {
             fn smallest_half_length(&self) -> Real {
                 match self { $($enum::$var(s) => ShapeGeometry::<$dim>::smallest_half_length(shapes!(@r s $(, $boxed)?)),)* }
             }
+            #[inline]
+            fn deforms(&self) -> bool {
+                match self { $($enum::$var(s) => ShapeGeometry::<$dim>::deforms(shapes!(@r s $(, $boxed)?)),)* }
+            }
         }
 
         impl ShapeSet<$dim> for $enum {
@@ -343,6 +356,8 @@ shapes! {
         Capsule(Capsule) boxed 1,
         /// Clump: the rigid union of member bodies.
         Clump(Clump<D3>) boxed 1,
+        /// Membrane triangle (moved by its nodes).
+        TriElement(TriElement) boxed 1,
     }
 }
 
@@ -372,6 +387,7 @@ macro_rules! convex3 {
             Shape3::GjkParticle($s) => $e,
             Shape3::Facet($s) => $e,
             Shape3::Capsule($s) => $e,
+            Shape3::TriElement($s) => $e,
             Shape3::Wall(_) | Shape3::Clump(_) => $w,
         }
     };
@@ -400,6 +416,15 @@ impl Shape2 {
 }
 
 impl Shape3 {
+    /// The flat triangle of a facet or a membrane triangle (what the narrow phase treats alike).
+    #[inline]
+    pub fn facet_geometry(&self) -> Option<&Facet> {
+        match self {
+            Shape3::Facet(f) => Some(f),
+            Shape3::TriElement(t) => Some(t.facet()),
+            _ => None,
+        }
+    }
     /// The shape scaled by `k` about the origin of its frame (`k` finite and > 0, named
     /// `multiplier`): every length times `k`, so volume × k³, principal moments × k⁵ and the mass
     /// centre's offset × k (each shape's `scaled`). Walls and facets cannot be scaled (an error
@@ -414,6 +439,7 @@ impl Shape3 {
             Shape3::Wall(_) => return Err(not_scalable(ShapeKind::Wall)),
             Shape3::Facet(_) => return Err(not_scalable(ShapeKind::Facet)),
             Shape3::Clump(_) => return Err(not_scalable(ShapeKind::Clump)),
+            Shape3::TriElement(_) => return Err(not_scalable(ShapeKind::TriElement)),
         })
     }
     /// Mass properties (density 1, shape frame) of the shapes that have them beyond a sphere's

@@ -54,6 +54,11 @@ pub trait ShapeGeometry<D: Dim> {
     fn smallest_half_length(&self) -> Real {
         self.equivalent_radius().unwrap_or(0.0)
     }
+    /// Whether the shape changes between steps other than by the rigid motion of its body
+    /// (membrane triangles): the broad phase then re-checks its box every step.
+    fn deforms(&self) -> bool {
+        false
+    }
 }
 
 /// Support map of a convex shape in its own frame (Eq. 12): the shape is its kernel swept by a

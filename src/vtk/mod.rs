@@ -113,7 +113,7 @@ pub(crate) fn check_resolution(resolution: usize) -> Result<(), SimError> {
 }
 
 fn is_particle(s: &Shape3) -> bool {
-    !matches!(s, Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_))
+    !matches!(s, Shape3::Wall(_) | Shape3::Facet(_) | Shape3::Clump(_) | Shape3::TriElement(_))
 }
 
 pub(crate) fn flat(v: &[Vec3]) -> Vec<f64> {
