@@ -41,6 +41,10 @@ from ._core import (
     HarmonicMotionEngine, HarmonicRotationEngine, HelixEngine, CombinedKinematicEngine, StepDisplacer,
     TorqueEngine, GravityEngine, CentralGravityEngine, AxialGravityEngine,
     setNumThreads,
+    Node, TriElement, FEMdriver, Bo1_TriElement_Aabb,
+    Ig2_TriElement_Sphere_ScGeom, Ig2_TriElement_PolySuperellipsoid_ScGeom, Ig2_TriElement_Superquadrics_ScGeom,
+    Ig2_TriElement_GJKParticle_ScGeom, Ip2_RolFrictMat_PolySuperellipsoidMat_FrictPhys,
+    Ip2_RolFrictMat_SuperquadricsMat_FrictPhys, Ip2_RolFrictMat_GJKParticleMat_FrictPhys,
 )
 
 from .minieigen import Vector6, Vector2i, Vector3i, Vector6i, Matrix2, Matrix3, Matrix6, AlignedBox2, AlignedBox3  # noqa: E402
@@ -72,6 +76,8 @@ from . import _gjkparticle_utils  # noqa: E402
 from ._gjkparticle_utils import (  # noqa: E402
     GJKSphere, GJKPolyhedron, GJKCone, GJKCylinder, GJKCuboid, NewGJKParticle, NewGJKParticle2,
 )
+from . import _fem_utils  # noqa: E402
+from ._fem_utils import NewMembrane, CylindricalWall  # noqa: E402
 from . import geom  # noqa: E402
 from . import plot  # noqa: E402
 from . import pov  # noqa: E402
@@ -161,5 +167,9 @@ __all__ = [
     "HarmonicMotionEngine", "HarmonicRotationEngine", "HelixEngine", "CombinedKinematicEngine", "StepDisplacer",
     "TorqueEngine", "GravityEngine", "CentralGravityEngine", "AxialGravityEngine",
     "setNumThreads", "numThreads",
+    "Node", "TriElement", "FEMdriver", "Bo1_TriElement_Aabb", "Ig2_TriElement_Sphere_ScGeom",
+    "Ig2_TriElement_PolySuperellipsoid_ScGeom", "Ig2_TriElement_Superquadrics_ScGeom", "Ig2_TriElement_GJKParticle_ScGeom",
+    "Ip2_RolFrictMat_PolySuperellipsoidMat_FrictPhys", "Ip2_RolFrictMat_SuperquadricsMat_FrictPhys",
+    "Ip2_RolFrictMat_GJKParticleMat_FrictPhys", "NewMembrane", "CylindricalWall",
     "vtk", "VTKRecorder", "Cell", "qt", "Vector6", "Vector2i", "Vector3i", "Vector6i", "Matrix2", "Matrix3", "Matrix6", "AlignedBox2", "AlignedBox3", "NotYetAvailableError", "setContactFriction", "calm",
 ] + sorted(_MISSING)

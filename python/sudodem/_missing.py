@@ -14,11 +14,6 @@ FEATURES = {
     "Disp2DPropLoadEngine": "laboratory box tests",
     "ServoPIDController": "kinematic engines",
     # contact laws
-    # membranes
-    "FEMdriver": "flexible FE membranes",
-    "Bo1_TriElement_Aabb": "flexible FE membranes",
-    "NewMembrane": "flexible FE membranes",
-    "CylindricalWall": "flexible FE membranes",
     # time stepping and output
     "GlobalStiffnessTimeStepper": "automatic time stepping (set O.dt; utils.PWaveTimeStep() estimates it)",
     "SnapshotEngine": "the interactive viewer (use sudodem.snapshot or VTKRecorder)",
@@ -27,7 +22,6 @@ FEATURES = {
 
 #: modules users import -> what they belong to
 MODULES = {
-    "_fem_utils": "flexible FE membranes",
     "utilspost": "post-processing helpers (utilspost)",
 }
 

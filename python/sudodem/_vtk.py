@@ -17,8 +17,14 @@ Each recorder writes ``<fileName><stem>.<iteration>.<ext>`` and rewrites the col
 * ``'contacts'``: ``.vtp``, one line per real interaction between the two bodies' positions
   (the contact point at a wall or facet end). Cell data: ``id1``, ``id2``, ``normalForce``
   (elastic plus viscous, along the normal), ``shearForce``, ``depth``, ``normal``.
-* ``'boundaries'``: ``.vtu``, facets as triangles, walls as squares on their plane covering the
-  other bodies' box enlarged by 20 %. Cell data: ``id``, ``shapeKind``, ``color``.
+* ``'boundaries'``: ``.vtu``, facets and membrane triangles as triangles, walls as squares on
+  their plane covering the other bodies' box enlarged by 20 %. Cell data: ``id``, ``shapeKind``,
+  ``color``.
+* ``'membranes'`` (or ``'fem'``, 3D): ``.vtu``, the membrane nodes as points shared by their
+  triangles. Point data: ``displacement`` (pos − refPos), ``velocity``, ``force`` (the node's
+  total force of the last step), ``mass``, ``fixed``. Cell data: ``id``, ``area``, ``normal``,
+  ``stress`` (Cauchy membrane stress tensor, world axes, Pa), ``principalStrain`` (the two
+  principal Green–Lagrange strains), ``surfLoad``.
 
 ``fileName`` is a path prefix: ``'out/vtk/run'`` writes ``out/vtk/runparticles.1000.vtu``
 (folders are created). This module writes the 3D scene; ``sudodem.dim2.vtk`` has the same two
@@ -31,7 +37,7 @@ from . import _core
 __all__ = ["VTKRecorder", "export", "RECORDERS"]
 
 #: The recorder names accepted (``'all'`` stands for the three kinds).
-RECORDERS = ("particles", "spheres", "contacts", "intr", "boundaries", "facets", "walls", "all")
+RECORDERS = ("particles", "spheres", "contacts", "intr", "boundaries", "facets", "walls", "membranes", "fem", "all")
 
 
 def _recorders(recorders):

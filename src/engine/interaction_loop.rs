@@ -152,8 +152,10 @@ impl InteractionLoop {
                 }
             }
         }
-        // Materials of bounded bodies: the first two bodies of each material kind.
-        let mut mats: Vec<(MaterialKind, usize, Option<usize>)> = Vec::new();
+        // Materials of bounded bodies: the first two bodies of each material kind, and whether
+        // any is dynamic (two materials whose bodies are all fixed never meet: membrane triangles,
+        // walls).
+        let mut mats: Vec<(MaterialKind, usize, Option<usize>, bool)> = Vec::new();
         for b in bodies.iter().filter(|b| b.bounded) {
             let Some(m) = materials.get(b.material) else {
                 return Err(SimError::NotFound(format!(
@@ -166,12 +168,16 @@ impl InteractionLoop {
             match mats.iter_mut().find(|e| e.0 == m.kind()) {
                 Some(e) => {
                     e.2.get_or_insert(b.id);
+                    e.3 |= b.dynamic;
                 }
-                None => mats.push((m.kind(), b.id, None)),
+                None => mats.push((m.kind(), b.id, None, b.dynamic)),
             }
         }
         for (i, a) in mats.iter().enumerate() {
             for b in &mats[i..] {
+                if !(a.3 || b.3) {
+                    continue;
+                }
                 let (ida, idb) = if a.0 == b.0 {
                     match a.2 {
                         Some(second) => (a.1, second),

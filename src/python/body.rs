@@ -153,6 +153,7 @@ impl PyBody {
                 Py::new(py, super::superellipse::PySuperellipse { body: owner })?.into_any()
             }
             crate::shape::ShapeKind::Clump => Py::new(py, super::clump::PyClump { body: owner })?.into_any(),
+            crate::shape::ShapeKind::TriElement => Py::new(py, super::fem::PyTriElement { body: owner })?.into_any(),
         })
     }
     /// Material id in `O.materials`.

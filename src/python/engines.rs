@@ -78,7 +78,7 @@ fn parse_label(v: &Bound<'_, PyAny>) -> PyResult<String> {
     Ok(label)
 }
 
-fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
+pub(crate) fn label_from(kwargs: Option<&Bound<'_, PyDict>>, class: &str, allowed: &[&str]) -> PyResult<String> {
     let mut label = String::new();
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
@@ -249,6 +249,13 @@ functor_class!(
     []
 );
 functor_class!(Bo1FacetAabb, "Bo1_Facet_Aabb", PyBoundFunctor, PyBoundFunctor { f: RBound(ShapeKind::Facet) }, []);
+functor_class!(
+    Bo1TriElementAabb,
+    "Bo1_TriElement_Aabb",
+    PyBoundFunctor,
+    PyBoundFunctor { f: RBound(ShapeKind::TriElement) },
+    []
+);
 functor_class!(
     Bo1CapsuleAabb,
     "Bo1_Capsule_Aabb",
@@ -817,6 +824,7 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
         (_, Engine::PeriTriax(c)) => super::peri_triax::get_attr(py, c, dim, name)?,
         (_, Engine::PeriIso(c)) => super::peri_triax::iso_get_attr(py, c, dim, name)?,
         (_, Engine::Peri3d(c)) => super::peri3d::get_attr(py, c, name)?,
+        (_, Engine::Fem(d)) => super::fem::get_attr(py, d, name)?,
         (_, Engine::Kinematic(k)) => return super::kinematic::get_attr(py, k, dim, name),
         ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
         (_, Engine::External { schedule: s, .. }) => match name {
@@ -880,6 +888,7 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
         (_, Engine::PeriTriax(c)) => return super::peri_triax::set_attr(c, name, v),
         (_, Engine::PeriIso(c)) => return super::peri_triax::iso_set_attr(c, name, v),
         (_, Engine::Peri3d(c)) => return super::peri3d::set_attr(c, name, v),
+        (_, Engine::Fem(d)) => return super::fem::set_attr(d, name, v),
         (_, Engine::Kinematic(k)) => return super::kinematic::set_attr(k, name, v),
         ("command", Engine::External { command, .. }) => *command = v.extract()?,
         (_, Engine::External { schedule: s, .. }) => match name {

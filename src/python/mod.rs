@@ -9,6 +9,7 @@ pub mod constructors;
 pub mod containers;
 pub mod display;
 pub mod engines;
+pub mod fem;
 pub mod fwall;
 pub mod gjk;
 pub mod handle;
@@ -78,6 +79,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PolySuperellipsoidLawPy>()?;
     m.add_class::<Bo1GjkParticleAabb>()?;
     m.add_class::<Bo1FacetAabb>()?;
+    m.add_class::<Bo1TriElementAabb>()?;
+    fem::register(m)?;
     m.add_class::<Ig2GjkParticle>()?;
     m.add_class::<Ig2WallGjkParticle>()?;
     m.add_class::<Ig2FacetGjkParticle>()?;

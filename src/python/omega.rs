@@ -387,6 +387,28 @@ impl Omega {
     fn forces(&self) -> ForceContainer {
         ForceContainer::new(self.h.clone())
     }
+    /// Membrane nodes (3D).
+    #[getter]
+    fn nodes(&self) -> super::fem::NodeContainer {
+        super::fem::NodeContainer::new(self.h.clone())
+    }
+    /// The membrane triangles' bodies (3D), in id order.
+    #[getter]
+    fn elements(&self, py: Python<'_>) -> PyResult<Vec<super::body::PyBody>> {
+        let ids: Vec<usize> = {
+            let mut g = self.h.lock(py);
+            match &mut *g {
+                super::handle::AnyScene::D3(s) => crate::engine::element_ids(&s.bodies).collect(),
+                super::handle::AnyScene::D2(_) => vec![],
+            }
+        };
+        Ok(ids.into_iter().map(|k| super::body::PyBody::attached(self.h.clone(), k)).collect())
+    }
+    /// Total forces on the membrane nodes in the last step (`f(id)`).
+    #[getter]
+    fn nodeforces(&self) -> super::fem::NodeForceContainer {
+        super::fem::NodeForceContainer::new(self.h.clone())
+    }
     /// Track energies (`O.energy`): the dissipations by friction, viscous and local damping are
     /// accumulated while this is true.
     #[getter]

@@ -28,7 +28,10 @@ use vtkio::model::{
     VertexNumbers, Vtk,
 };
 
+mod membrane;
 pub mod plane;
+
+pub use membrane::write_membranes;
 
 fn io_err(path: &Path, e: impl std::fmt::Display) -> SimError {
     SimError::Invalid(format!("VTK: cannot write '{}': {e}", path.display()))
@@ -315,7 +318,7 @@ pub(crate) fn wall_span<D: Space>(bx: &Option<Aabb<D>>, pos: &D::V) -> (D::V, D:
 }
 
 /// Write the boundaries to an XML UnstructuredGrid file (`path` should end in `.vtu`): each
-/// facet as a triangle, each infinite wall as a square-cornered quad on its plane covering the
+/// facet and membrane triangle as a triangle, each infinite wall as a square-cornered quad on its plane covering the
 /// box of the other bodies enlarged by 20 % (a unit square about the wall's position when there
 /// are no other bodies); in a periodic scene also the cell's 12 edges as lines (`id` and
 /// `shapeKind` −1), particles and contacts being drawn wrapped into the cell. Cell data: `id`,
@@ -329,7 +332,8 @@ pub fn write_boundaries(scene: &Scene<D3>, path: impl AsRef<Path>) -> Result<(),
     for b in scene.bodies.iter().filter(|b| !b.erased) {
         let base = points.len();
         match &b.shape {
-            Shape3::Facet(f) => {
+            Shape3::Facet(_) | Shape3::TriElement(_) => {
+                let f = b.shape.facet_geometry().expect("a facet or a membrane triangle");
                 let r = b.state.ori.to_rotation_matrix();
                 points.extend(f.vertices().iter().map(|v| b.state.pos + r * v));
                 cells.push(vec![base, base + 1, base + 2]);
@@ -470,6 +474,8 @@ pub enum Recorder {
     Contacts,
     /// Boundaries: `<prefix>boundaries.<iter>.vtu`.
     Boundaries,
+    /// Membranes (3D): `<prefix>membranes.<iter>.vtu` ([`write_membranes`]).
+    Membranes,
 }
 
 impl Recorder {
@@ -480,11 +486,12 @@ impl Recorder {
             "spheres" | "particles" => Recorder::Particles,
             "contacts" | "intr" => Recorder::Contacts,
             "boundaries" | "facets" | "walls" => Recorder::Boundaries,
+            "membranes" | "fem" => Recorder::Membranes,
             _ => {
                 return Err(SimError::range(
                     "recorders",
                     format!("'{name}'"),
-                    "must be among 'particles' ('spheres'), 'contacts', 'boundaries'",
+                    "must be among 'particles' ('spheres'), 'contacts', 'boundaries', 'membranes'",
                 ))
             }
         })
@@ -494,6 +501,7 @@ impl Recorder {
             Recorder::Particles => "particles",
             Recorder::Contacts => "contacts",
             Recorder::Boundaries => "boundaries",
+            Recorder::Membranes => "membranes",
         }
     }
     fn ext(self) -> &'static str {
@@ -512,6 +520,8 @@ pub trait VtkScene {
     fn contacts(&self, path: &Path) -> Result<(), SimError>;
     /// Write the boundaries (see [`write_boundaries`], [`plane::write_boundaries`]).
     fn boundaries(&self, path: &Path) -> Result<(), SimError>;
+    /// Write the membranes (see [`write_membranes`]; an error in 2D).
+    fn membranes(&self, path: &Path) -> Result<(), SimError>;
 }
 
 impl VtkScene for Scene<D3> {
@@ -523,6 +533,9 @@ impl VtkScene for Scene<D3> {
     }
     fn boundaries(&self, path: &Path) -> Result<(), SimError> {
         write_boundaries(self, path)
+    }
+    fn membranes(&self, path: &Path) -> Result<(), SimError> {
+        write_membranes(self, path)
     }
 }
 
@@ -545,6 +558,7 @@ pub fn record<S: VtkScene>(
             Recorder::Particles => scene.particles(&file, resolution)?,
             Recorder::Contacts => scene.contacts(&file)?,
             Recorder::Boundaries => scene.boundaries(&file)?,
+            Recorder::Membranes => scene.membranes(&file)?,
         }
         let pvd_path = PathBuf::from(format!("{prefix}{}.pvd", r.stem()));
         let mut pvd = Pvd::load(&pvd_path);

@@ -150,4 +150,7 @@ impl VtkScene for Scene<D2> {
     fn boundaries(&self, path: &Path) -> Result<(), SimError> {
         write_boundaries(self, path)
     }
+    fn membranes(&self, _: &Path) -> Result<(), SimError> {
+        Err(SimError::Invalid("recorders: 'membranes' is 3D only (a 2D scene has no membranes)".into()))
+    }
 }

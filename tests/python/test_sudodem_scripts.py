@@ -103,13 +103,13 @@ def test_environment_of_scripts(tmp_path):
     assert res["lsTmp"] == ["a", "b"]
     assert res["after_resetTime"] == [0, 0.0]
     assert res["after_load"] == it
-    for name, what in [("FlexCompressionEngine", "FlexCompressionEngine"),
-                       ("fem", "sudodem._fem_utils")]:
+    for name, what in [("FlexCompressionEngine", "FlexCompressionEngine")]:
         kind, msg = res["missing"][name]
         assert kind == "NotYetAvailableError" and what in msg and "not yet available in sudodem" in msg, (name, msg)
     assert res["missing"]["hertz"] is None  # SuperquadricsMat2 exists now
     assert res["missing"]["peri3d"] is None  # and Peri3dController
     assert res["missing"]["appendClumped"] is None  # and clumps
+    assert res["missing"]["fem"] is None  # and the membranes' module
     assert res["isinstance_missing"] is False
     assert "gravity has 2 components: the 3D scene needs 3" in res["gravity_2_in_3d"]
     assert "cannot read SudoDEM's or YADE's saved scenes" in res["foreign_load"]
