@@ -15,6 +15,17 @@
 //! (`σ = D ε`, `f = −K u`); unlike the linear CST it is exactly invariant under rigid rotations,
 //! so a membrane may swing and fold without spurious stresses. Plate bending is not modelled (a
 //! membrane carries in-plane forces only).
+//!
+//! **Wrinkling** (`tension_only`, the default): a thin membrane cannot carry compression — it
+//! wrinkles. The energy is then Pipkin's relaxation of the Saint Venant–Kirchhoff energy (A. C.
+//! Pipkin, IMA J. Appl. Math. 36, 1986), written with the principal Green strains E₁ ≥ E₂:
+//! taut (E₂ > −ν E₁, E₁ > 0): `W = c/2 (E₁² + 2ν E₁E₂ + E₂²)`, c = E/(1 − ν²), the
+//! energy above; wrinkled (E₁ > 0, E₂ ≤ −ν E₁): `W = E/2 E₁²`, uniaxial tension along the first
+//! principal direction; slack (E₁ ≤ 0): `W = 0`. W is continuously differentiable across the
+//! regimes, so the forces stay the exact gradient of a stored energy (energy is conserved without
+//! damping); the stress is `S = Σ ∂W/∂Eᵢ vᵢ ⊗ vᵢ`. With `tension_only = false` the membrane is
+//! the plain Saint Venant–Kirchhoff one in compression too (which softens and becomes unstable
+//! past about 42 % compression).
 
 use crate::error::SimError;
 use crate::math::{Real, Vec3};
@@ -79,6 +90,10 @@ pub struct FemState {
     /// nodes again before the next step.
     #[serde(skip)]
     pub dirty: bool,
+    /// Bumped whenever a node is changed or added outside a step (the driver checks the masses
+    /// again).
+    #[serde(skip)]
+    pub version: u64,
 }
 
 impl FemState {
@@ -97,6 +112,7 @@ impl FemState {
         self.nodes.push(n);
         self.node_forces.push(Vec3::zeros());
         self.dirty = true;
+        self.version += 1;
         Ok(self.nodes.len() - 1)
     }
 }
@@ -110,6 +126,8 @@ pub struct MembraneElasticity {
     pub nu: Real,
     /// Thickness \[m\].
     pub thickness: Real,
+    /// Wrinkle instead of carrying compression (module docs).
+    pub tension_only: bool,
 }
 
 impl MembraneElasticity {
@@ -124,12 +142,42 @@ impl MembraneElasticity {
         if !(thickness > 0.0 && thickness.is_finite()) {
             return Err(SimError::range("FEMdriver.thickness", thickness, "must be > 0 (membrane thickness, m)"));
         }
-        Ok(MembraneElasticity { young, nu, thickness })
+        Ok(MembraneElasticity { young, nu, thickness, tension_only: true })
     }
-    /// Second Piola–Kirchhoff stress of the Green strain `e` (plane stress).
-    pub fn stress(&self, e: &Matrix2<Real>) -> Matrix2<Real> {
+    /// Second Piola–Kirchhoff stress of the Green strain `e` (plane stress) and the stored energy
+    /// per unit reference volume (module docs: taut, wrinkled or slack with `tension_only`).
+    pub fn stress_energy(&self, e: &Matrix2<Real>) -> (Matrix2<Real>, Real) {
         let c = self.young / (1.0 - self.nu * self.nu);
-        (e * (1.0 - self.nu) + Matrix2::identity() * (self.nu * e.trace())) * c
+        let taut = || {
+            let s = (e * (1.0 - self.nu) + Matrix2::identity() * (self.nu * e.trace())) * c;
+            let w = 0.5 * s.component_mul(e).sum();
+            (s, w)
+        };
+        if !self.tension_only {
+            return taut();
+        }
+        // principal strains e1 ≥ e2 of the symmetric 2 × 2 matrix, and the first direction
+        let (a, b, d) = (e[(0, 0)], e[(0, 1)], e[(1, 1)]);
+        let (m, r) = (0.5 * (a + d), (0.25 * (a - d) * (a - d) + b * b).sqrt());
+        let (e1, e2) = (m + r, m - r);
+        if e1 <= 0.0 {
+            return (Matrix2::zeros(), 0.0);
+        }
+        if e2 > -self.nu * e1 {
+            return taut();
+        }
+        // wrinkled: uniaxial tension along v1
+        let v1 = if r > 0.0 {
+            let v = if (a - d) >= 0.0 { Vector2::new(a - e2, b) } else { Vector2::new(b, d - e2) };
+            v / v.norm()
+        } else {
+            Vector2::new(1.0, 0.0)
+        };
+        (v1 * v1.transpose() * (self.young * e1), 0.5 * self.young * e1 * e1)
+    }
+    /// Second Piola–Kirchhoff stress of the Green strain `e` ([`Self::stress_energy`]).
+    pub fn stress(&self, e: &Matrix2<Real>) -> Matrix2<Real> {
+        self.stress_energy(e).0
     }
 }
 
@@ -191,11 +239,11 @@ impl Reference {
     pub fn forces(&self, x: &[Vec3; 3], el: &MembraneElasticity) -> ([Vec3; 3], Real) {
         let f = self.deformation_gradient(x);
         let e = (f.transpose() * f - Matrix2::identity()) * 0.5;
-        let s = el.stress(&e);
+        let (s, w) = el.stress_energy(&e);
         let k = self.area * el.thickness;
         let fs = f * s;
         let out = [-(fs * self.grad[0]) * k, -(fs * self.grad[1]) * k, -(fs * self.grad[2]) * k];
-        (out, 0.5 * k * s.component_mul(&e).sum())
+        (out, k * w)
     }
     /// Cauchy (true) membrane stress σ = F S Fᵀ / J in world axes, with J = A/A₀ the area ratio
     /// (the thickness taken as constant).
@@ -215,6 +263,9 @@ pub fn barycentric_clamped(x: &[Vec3; 3], p: &Vec3) -> [Real; 3] {
     let (a, b, c) = (x[1] - x[0], x[2] - x[0], p - x[0]);
     let (aa, ab, bb, ca, cb) = (a.dot(&a), a.dot(&b), b.dot(&b), c.dot(&a), c.dot(&b));
     let det = aa * bb - ab * ab;
+    if !(det > 0.0) {
+        return [1.0 / 3.0; 3]; // a collapsed triangle: its centroid
+    }
     let (mut u, mut v) = ((bb * ca - ab * cb) / det, (aa * cb - ab * ca) / det);
     if !(u >= 0.0 && v >= 0.0 && u + v <= 1.0) {
         // Outside: the closest point of the triangle lies on an edge.
@@ -411,6 +462,24 @@ mod tests {
     }
 
     #[test]
+    fn simple_shear_gives_the_shear_modulus() {
+        // F = [[1, γ], [0, 1]] in the plane: E12 = γ/2, S12 = E/(1 + ν) E12 (plain law); with
+        // tension_only the sheared membrane is wrinkled (principal strains ≈ ±γ/2).
+        let x = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+        let r = Reference::of(&x).unwrap();
+        let g = 1e-3;
+        let y = x.map(|p| Vec3::new(p.x + g * p.y, p.y, 0.0));
+        let e = r.green_strain(&y);
+        assert!((e[(0, 1)] - g / 2.0).abs() < 1e-15 && (e[(1, 1)] - g * g / 2.0).abs() < 1e-15);
+        let plain = MembraneElasticity { tension_only: false, ..el() };
+        let s = plain.stress(&e);
+        let want = plain.young / (1.0 + plain.nu) * g / 2.0;
+        assert!((s[(0, 1)] - want).abs() < 1e-12 * want, "{} vs {want}", s[(0, 1)]);
+        let w = el().stress_energy(&e);
+        assert!(w.1 < plain.stress_energy(&e).1, "wrinkled shear stores less energy");
+    }
+
+    #[test]
     fn forces_are_the_energy_gradient() {
         let x = tri();
         let r = Reference::of(&x).unwrap();
@@ -427,6 +496,52 @@ mod tests {
                 assert!((f[i][k] + g).abs() < 1e-5 * (1.0 + g.abs()), "node {i} axis {k}: {} vs {}", f[i][k], -g);
             }
         }
+    }
+
+    #[test]
+    fn the_relaxed_energy_is_continuous_and_its_stress_is_its_gradient() {
+        // principal strains (e1, e2) across the taut / wrinkled / slack boundaries, rotated
+        let m = el();
+        let plain = MembraneElasticity { tension_only: false, ..m };
+        let rot = |e1: Real, e2: Real, th: Real| {
+            let (c, s) = (th.cos(), th.sin());
+            let q = Matrix2::new(c, -s, s, c);
+            q * Matrix2::new(e1, 0.0, 0.0, e2) * q.transpose()
+        };
+        for &(e1, e2) in &[(0.02, 0.01), (0.02, -0.005), (0.02, -0.0061), (0.02, -0.03), (-0.01, -0.02), (0.01, 0.01)] {
+            let e = rot(e1, e2, 0.4);
+            let (s, w) = m.stress_energy(&e);
+            // S = ∂W/∂E by central differences on the symmetric components
+            let h = 1e-8;
+            for (i, j) in [(0, 0), (1, 1), (0, 1)] {
+                let mut d = Matrix2::zeros();
+                d[(i, j)] = h;
+                d[(j, i)] = h;
+                let g = (m.stress_energy(&(e + d)).1 - m.stress_energy(&(e - d)).1) / (2.0 * h);
+                let want = if i == j { s[(i, j)] } else { 2.0 * s[(i, j)] };
+                assert!((g - want).abs() < 1e-4 * (1.0 + want.abs()), "({e1}, {e2}) [{i}{j}]: {g} vs {want}");
+            }
+            let taut = e2 > -m.nu * e1 && e1 > 0.0;
+            if taut {
+                assert_eq!(m.stress_energy(&e), plain.stress_energy(&e));
+            } else if e1 > 0.0 {
+                // wrinkled: uniaxial tension E e1 along the first direction, less energy than plain
+                assert!((w - 0.5 * m.young * e1 * e1).abs() < 1e-9 * w);
+                assert!(w <= plain.stress_energy(&e).1 + 1e-12);
+                let eig = s.symmetric_eigenvalues();
+                assert!(
+                    eig.min().abs() < 1e-6 * m.young * e1 && (eig.max() - m.young * e1).abs() < 1e-6 * m.young * e1
+                );
+            } else {
+                assert_eq!(w, 0.0);
+            }
+        }
+        // continuity at the taut/wrinkled boundary e2 = −ν e1
+        let (a, b) = (
+            m.stress_energy(&rot(0.02, -0.3 * 0.02 + 1e-12, 0.1)),
+            m.stress_energy(&rot(0.02, -0.3 * 0.02 - 1e-12, 0.1)),
+        );
+        assert!((a.1 - b.1).abs() < 1e-9 * a.1 && (a.0 - b.0).norm() < 1e-6 * a.0.norm());
     }
 
     #[test]

@@ -308,7 +308,7 @@ impl<D: Space> Scene<D> {
                 )));
             }
         }
-        if std::mem::take(&mut self.fem.dirty) && self.engine_cursor == 0 {
+        if self.engine_cursor == 0 && std::mem::take(&mut self.fem.dirty) {
             D::place_elements(&mut self.bodies, &self.fem)?;
         }
         Ok(())
@@ -431,7 +431,14 @@ impl<D: Space> Scene<D> {
                     Engine::PeriTriax(c) => c.run(&mut self.step_context(gravity)),
                     Engine::PeriIso(c) => c.run(&mut self.step_context(gravity)),
                     Engine::Peri3d(c) => c.run(&mut self.step_context(gravity)),
-                    Engine::Fem(d) => D::fem_step(d, &mut self.step_context(gravity)),
+                    Engine::Fem(d) => match D::context3(&mut self.step_context(gravity)) {
+                        Some(c) => d.run(c),
+                        None => Err(SimError::Invalid("FEMdriver: membranes are 3D only".into())),
+                    },
+                    Engine::FlexCompression(e) => match D::context3(&mut self.step_context(gravity)) {
+                        Some(c) => e.run(c),
+                        None => Err(SimError::Invalid("FlexCompressionEngine is 3D only".into())),
+                    },
                     Engine::Custom(c) => {
                         let real = self.clock.elapsed().as_secs_f64();
                         if !c.schedule.due(self.iter, self.time, real) {

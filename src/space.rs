@@ -36,11 +36,12 @@ pub trait Space: Kinematics {
     /// The inside test of a particle's shape, for points of the 3D embedding (z = 0 in 2D);
     /// always false for boundaries and clumps.
     fn point_inside(b: &Body<Self>) -> InsideTest<'_>;
-    /// Velocity of the point `p` of a deforming body (a membrane triangle: the barycentric mean
-    /// of its nodes' velocities); `None` for rigid bodies.
-    fn deforming_point_velocity(b: &Body<Self>, p: &Self::V) -> Option<Self::V>;
-    /// Run the membrane driver (3D; an error in 2D, which has no membranes).
-    fn fem_step(d: &mut FemDriver, ctx: &mut StepContext<'_, Self>) -> Result<(), SimError>;
+    /// Velocity and inertia of the point `p` of a deforming body (a membrane triangle: the
+    /// barycentric mean of its nodes' velocities, and 1/Σ λᵢ²/mᵢ); `None` for rigid bodies.
+    fn deforming_point(b: &Body<Self>, p: &Self::V) -> Option<(Self::V, Real)>;
+    /// The step context as a 3D one (`None` in 2D): for the engines that exist only in 3D
+    /// (membranes).
+    fn context3<'b, 'a>(ctx: &'b mut StepContext<'a, Self>) -> Option<&'b mut StepContext<'a, D3>>;
     /// Place the membrane triangles on their nodes (3D; nothing in 2D).
     fn place_elements(bodies: &mut [Body<Self>], fem: &FemState) -> Result<(), SimError>;
     /// Strain energy stored in the membrane triangles (0 in 2D).
@@ -71,14 +72,14 @@ impl Space for D3 {
         crate::utils::point_inside(b).unwrap_or_else(|| Box::new(|_| false))
     }
     #[inline]
-    fn deforming_point_velocity(b: &Body<D3>, p: &Vec3) -> Option<Vec3> {
+    fn deforming_point(b: &Body<D3>, p: &Vec3) -> Option<(Vec3, Real)> {
         match &b.shape {
-            Shape3::TriElement(t) => Some(t.point_velocity(&b.state.pos, p)),
+            Shape3::TriElement(t) => Some((t.point_velocity(&b.state.pos, p), t.point_mass(&b.state.pos, p))),
             _ => None,
         }
     }
-    fn fem_step(d: &mut FemDriver, ctx: &mut StepContext<'_, D3>) -> Result<(), SimError> {
-        d.run(ctx)
+    fn context3<'b, 'a>(ctx: &'b mut StepContext<'a, D3>) -> Option<&'b mut StepContext<'a, D3>> {
+        Some(ctx)
     }
     fn place_elements(bodies: &mut [Body<D3>], fem: &FemState) -> Result<(), SimError> {
         crate::engine::place_elements(bodies, fem)
@@ -90,11 +91,11 @@ impl Space for D3 {
 
 impl Space for D2 {
     #[inline]
-    fn deforming_point_velocity(_: &Body<D2>, _: &Vec2) -> Option<Vec2> {
+    fn deforming_point(_: &Body<D2>, _: &Vec2) -> Option<(Vec2, Real)> {
         None
     }
-    fn fem_step(_: &mut FemDriver, _: &mut StepContext<'_, D2>) -> Result<(), SimError> {
-        Err(SimError::Invalid("FEMdriver: membranes are 3D only (a 2D scene has no nodes or triangles)".into()))
+    fn context3<'b, 'a>(_: &'b mut StepContext<'a, D2>) -> Option<&'b mut StepContext<'a, D3>> {
+        None
     }
     fn place_elements(_: &mut [Body<D2>], _: &FemState) -> Result<(), SimError> {
         Ok(())

@@ -9,7 +9,6 @@ entry goes away when the capability lands (the README's compatibility table list
 FEATURES = {
     # laboratory tests in a box of walls
     "PolyCompressionEngine": "laboratory box tests (servo-controlled walls)",
-    "FlexCompressionEngine": "flexible-membrane triaxial tests",
     "Expander": "laboratory box tests (particle expansion)",
     "Disp2DPropLoadEngine": "laboratory box tests",
     "ServoPIDController": "kinematic engines",

@@ -5,7 +5,7 @@
 (eight clipped superellipsoid octants, the two macros of Listing 2 of the SudoDEM paper), GJK
 particles (at their given, outer dimensions: polyhedra as triangle meshes of their hull, cuboids,
 cylinders and cones as POV-Ray primitives; the rounding of their edges by the margin is not drawn),
-facets as triangles and walls as planes, with a camera and lights placed from the bounds of the
+facets and membrane triangles as triangles and walls as planes, with a camera and lights placed from the bounds of the
 particles. Each body has its ``shape.color`` (random per body at creation, as in SudoDEM; set it
 to colour by kind or by a field), ``shape.wire`` bodies are drawn translucent, and
 ``sudodem.qt.Gl1_Wall.div = 0`` hides the walls. ``sudodem.snapshot(path)`` renders it to a PNG
@@ -96,7 +96,7 @@ def export(fileName, O=None, width=800, height=600):
         from . import O as _O
         O = _O
     bodies = list(O.bodies)
-    particles = [b for b in bodies if not isinstance(b.shape, (_core.Wall, _core.Facet))]
+    particles = [b for b in bodies if not isinstance(b.shape, (_core.Wall, _core.Facet, _core.TriElement))]
     lo, hi = _bounds(particles)
     corners = _cell_corners(O) if O.periodic else []
     if corners:   # a periodic scene is framed by its cell (the particles are drawn wrapped into it)
@@ -152,7 +152,7 @@ def export(fileName, O=None, width=800, height=600):
             else:
                 e = s.extent
                 out.append("box { %s, %s %s %s }" % (_v([-e[0], -e[1], -e[2]]), _v(e), m, col))
-        elif isinstance(s, _core.Facet):
+        elif isinstance(s, (_core.Facet, _core.TriElement)):
             v = s.vertices
             out.append("triangle { %s, %s, %s %s }" % (_v(v[0]), _v(v[1]), _v(v[2]), col))
         elif isinstance(s, _core.Wall):
@@ -171,7 +171,7 @@ def export(fileName, O=None, width=800, height=600):
             out.append("box { %s, %s pigment { color rgb <0.85, 0.85, 0.8> } }" % (_v(a0), _v(a1)))
         else:
             continue
-        if corners and len(out) > first and not isinstance(s, (_core.Wall, _core.Facet)):
+        if corners and len(out) > first and not isinstance(s, (_core.Wall, _core.Facet, _core.TriElement)):
             p = b.state.pos
             w = O.cell.wrapPt(p)
             d = [w[k] - p[k] for k in range(3)]

@@ -30,11 +30,15 @@ pub struct FemDriver {
     pub thickness: Real,
     /// Gravity acting on the nodes.
     pub gravity: [Real; 3],
+    /// Membranes wrinkle instead of carrying compression (Pipkin's relaxed energy,
+    /// [`crate::fem`]); false: plain Saint Venant–Kirchhoff in compression too.
+    #[serde(default = "yes")]
+    pub tension_only: bool,
     /// Largest squared node speed of the last step (read-only).
     pub max_velocity_sq: Real,
     /// The triangles and nodes the driver was set up for (bodies version, node count).
     #[serde(skip)]
-    ready: Option<(u64, usize)>,
+    ready: Option<(u64, usize, u64)>,
 }
 
 impl Default for FemDriver {
@@ -45,10 +49,15 @@ impl Default for FemDriver {
             nu: 0.0,
             thickness: 0.0,
             gravity: [0.0; 3],
+            tension_only: true,
             max_velocity_sq: Real::NAN,
             ready: None,
         }
     }
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// Ids of the membrane triangles among `bodies`.
@@ -95,7 +104,16 @@ pub fn place_elements(bodies: &mut [Body<D3>], fem: &FemState) -> Result<(), Sim
         let Some(t) = element_mut(b) else { continue };
         let x = t.nodes.map(|n| fem.nodes[n as usize].pos);
         let v = t.nodes.map(|n| fem.nodes[n as usize].vel);
-        let c = t.place(&x, &v).map_err(|e| SimError::Invalid(format!("TriElement #{id}: {e}")))?;
+        // a blocked node does not yield to the contact: infinitely heavy (0 marks it)
+        let m = t.nodes.map(|n| {
+            let nd = &fem.nodes[n as usize];
+            if nd.blocked == 0b111 {
+                0.0
+            } else {
+                nd.mass
+            }
+        });
+        let c = t.place(&x, &v, &m).map_err(|e| SimError::Invalid(format!("TriElement #{id}: {e}")))?;
         let mean = t.mean_velocity();
         b.state.pos = c;
         b.state.vel = mean;
@@ -112,7 +130,8 @@ impl FemDriver {
 
     /// The elastic constants (checked).
     pub fn elasticity(&self) -> Result<MembraneElasticity, SimError> {
-        MembraneElasticity::new(self.young, self.nu, self.thickness)
+        let el = MembraneElasticity::new(self.young, self.nu, self.thickness)?;
+        Ok(MembraneElasticity { tension_only: self.tension_only, ..el })
     }
 
     /// First step or new triangles/nodes: reference configurations where missing, lumped masses
@@ -124,7 +143,7 @@ impl FemDriver {
         fem: &mut FemState,
         version: u64,
     ) -> Result<(), SimError> {
-        if self.ready == Some((version, fem.nodes.len())) {
+        if self.ready == Some((version, fem.nodes.len(), fem.version)) {
             return Ok(());
         }
         if !((0.0..1.0).contains(&self.damping)) {
@@ -157,7 +176,9 @@ impl FemDriver {
             }
         }
         fem.node_forces.resize(fem.nodes.len(), Vec3::zeros());
-        self.ready = Some((version, fem.nodes.len()));
+        // the triangles' node masses for the contacts' effective masses
+        place_elements(bodies, fem)?;
+        self.ready = Some((version, fem.nodes.len(), fem.version));
         Ok(())
     }
 
@@ -249,9 +270,11 @@ impl FemDriver {
         place_elements(ctx.bodies, fem)
     }
 
-    /// Stable time step estimate of the membrane: the smallest over the triangles of
-    /// h_min / c with h_min the triangle's smallest altitude and c = √(E / (ρ (1 − ν²))) the
-    /// speed of in-plane waves (explicit integration is stable below about this).
+    /// Stable time step estimate of the membrane's own elasticity: the smallest over the
+    /// triangles of h_min / c with h_min the triangle's smallest altitude and c = √(E / (ρ (1 −
+    /// ν²))) the speed of in-plane waves. The contacts of particles with the nodes (a node of
+    /// mass m under a contact of stiffness kn: 2√(m/kn)) bound the step too and are not
+    /// included.
     pub fn critical_dt(
         &self,
         bodies: &[Body<D3>],

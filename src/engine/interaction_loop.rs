@@ -387,11 +387,11 @@ fn update_interaction<D: Space>(
     };
     let (s1, s2) = (&b1.state, state2);
     let c = t.contact_point;
-    // (a membrane triangle: the velocity of its material point under the contact)
-    let v1 = if k1.deforms_rank() {
-        D::deforming_point_velocity(b1, &c).unwrap_or(s1.vel)
-    } else {
-        s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos))
+    // (a membrane triangle: the velocity and inertia of its material point under the contact)
+    let deforming = if k1.deforms_rank() { D::deforming_point(b1, &c) } else { None };
+    let v1 = match deforming {
+        Some((v, _)) => v,
+        None => s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos)),
     };
     let v2 = s2.vel + D::ang_cross(&s2.ang_vel, &(c - s2.pos));
     let rel = v2 - v1;
@@ -451,8 +451,9 @@ fn update_interaction<D: Space>(
     // (a clump member moves with its clump's mass: the damping ratio refers to it)
     let mass_of = |b: &Body<D>| b.clump.map_or(b.state.mass, |c| bodies[c as usize].state.mass);
     let dyn_of = |b: &Body<D>| b.clump.map_or(b.dynamic, |c| bodies[c as usize].dynamic);
-    let (ma, mb) = (mass_of(b1), mass_of(b2));
-    let m_eff = match (dyn_of(b1), dyn_of(b2)) {
+    let (ma, mb) = (deforming.map_or_else(|| mass_of(b1), |d| d.1), mass_of(b2));
+    let dyn1 = if deforming.is_some() { ma.is_finite() && ma > 0.0 } else { dyn_of(b1) };
+    let m_eff = match (dyn1, dyn_of(b2)) {
         (true, true) => ma * mb / (ma + mb),
         (true, false) => ma,
         (false, true) => mb,

@@ -3,6 +3,7 @@
 mod compression;
 mod custom;
 mod fem_driver;
+mod flex_compression;
 mod interaction_loop;
 mod kinematic;
 mod newton;
@@ -14,6 +15,7 @@ pub use crate::collider::InsertionSortCollider;
 pub use compression::{CompressionEngine, CONSOLIDATED_FILE, RECORD_HEADER, WALL_NAMES};
 pub use custom::CustomEngine;
 pub use fem_driver::{element_ids, place_elements, FemDriver};
+pub use flex_compression::{FlexCompressionEngine, FLEX_RECORD_HEADER};
 pub use interaction_loop::InteractionLoop;
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
@@ -112,6 +114,8 @@ pub enum Engine {
     Peri3d(Box<Peri3dController>),
     /// `FEMdriver`: moves the membrane nodes (3D).
     Fem(Box<FemDriver>),
+    /// `FlexCompressionEngine`: the triaxial test in a flexible membrane (3D).
+    FlexCompression(Box<FlexCompressionEngine>),
 }
 
 /// An engine with its common attributes (`label`, `dead`).
@@ -149,6 +153,7 @@ impl EngineSlot {
             Engine::PeriIso(_) => "PeriIsoCompressor",
             Engine::Peri3d(_) => "Peri3dController",
             Engine::Fem(_) => "FEMdriver",
+            Engine::FlexCompression(_) => "FlexCompressionEngine",
         }
     }
 }

@@ -190,6 +190,11 @@ impl PyBody {
     fn set_dynamic(&self, py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = super::values::arg_bool(v, "Body.dynamic")?;
         body_do!(self, py, b, D => {
+            if v && b.shape.deforms() {
+                return Err(PyValueError::new_err(
+                    "dynamic = True: a membrane triangle cannot be dynamic (FEMdriver moves its nodes)",
+                ));
+            }
             if v && !(b.state.mass > 0.0) {
                 return Err(PyValueError::new_err("dynamic = True needs a body with mass > 0"));
             }

@@ -123,6 +123,7 @@ shape_display!(super::capsule::PyCapsule);
 shape_display!(super::superellipse::PySuperellipse);
 shape_display!(super::fwall::PyFwall);
 shape_display!(super::clump::PyClump);
+shape_display!(super::fem::PyTriElement);
 serializable!(super::body::PyBody);
 serializable!(super::body::PyState);
 serializable!(super::material::PyMaterial);

@@ -825,6 +825,7 @@ fn get_attr(py: Python<'_>, slot: &EngineSlot, dim: usize, name: &str) -> PyResu
         (_, Engine::PeriIso(c)) => super::peri_triax::iso_get_attr(py, c, dim, name)?,
         (_, Engine::Peri3d(c)) => super::peri3d::get_attr(py, c, name)?,
         (_, Engine::Fem(d)) => super::fem::get_attr(py, d, name)?,
+        (_, Engine::FlexCompression(c)) => super::flex_compression::get_attr(py, c, name)?,
         (_, Engine::Kinematic(k)) => return super::kinematic::get_attr(py, k, dim, name),
         ("command", Engine::External { command, .. }) => o(command.into_pyobject(py)?.into_any()),
         (_, Engine::External { schedule: s, .. }) => match name {
@@ -889,6 +890,7 @@ fn set_attr(slot: &mut EngineSlot, name: &str, v: &Bound<'_, PyAny>) -> PyResult
         (_, Engine::PeriIso(c)) => return super::peri_triax::iso_set_attr(c, name, v),
         (_, Engine::Peri3d(c)) => return super::peri3d::set_attr(c, name, v),
         (_, Engine::Fem(d)) => return super::fem::set_attr(d, name, v),
+        (_, Engine::FlexCompression(c)) => return super::flex_compression::set_attr(c, name, v),
         (_, Engine::Kinematic(k)) => return super::kinematic::set_attr(k, name, v),
         ("command", Engine::External { command, .. }) => *command = v.extract()?,
         (_, Engine::External { schedule: s, .. }) => match name {

@@ -75,6 +75,7 @@ impl PyNode {
                 if fem.nodes[id] != n {
                     fem.nodes[id] = n;
                     fem.dirty = true;
+                    fem.version += 1;
                 }
                 Ok(r)
             }
@@ -496,6 +497,11 @@ pub fn _cylinder_mesh(
     Ok((m.nodes.iter().map(|p| [p.x, p.y, p.z]).collect(), m.triangles))
 }
 
+fn node_positions(fem: &FemState, ids: &[u32; 3]) -> Option<[Vec3; 3]> {
+    let p = |k: usize| fem.nodes.get(ids[k] as usize).map(|n| n.pos);
+    Some([p(0)?, p(1)?, p(2)?])
+}
+
 /// The Cauchy stress (world axes, row-major 3 × 3) and the principal Green strains of membrane
 /// triangle `id` with the scene's first FEMdriver's constants (None without a driver or a
 /// reference configuration).
@@ -514,7 +520,9 @@ pub fn _element_state(py: Python<'_>, id: usize) -> PyResult<Option<([f64; 9], [
     });
     let (Some(d), Some(r)) = (d, &t.reference) else { return Ok(None) };
     let Ok(el) = d.elasticity() else { return Ok(None) };
-    let x = t.nodes.map(|n| s.fem.nodes[n as usize].pos);
+    let Some(x) = node_positions(&s.fem, &t.nodes) else {
+        return Err(PyIndexError::new_err(format!("TriElement #{id} names a node that O.nodes does not have")));
+    };
     let sig = r.cauchy_stress(&x, &el);
     let e = r.green_strain(&x);
     let eig = e.symmetric_eigenvalues();
@@ -637,14 +645,36 @@ impl PyTriElement {
             Ok(())
         })
     }
-    /// Make the current configuration the stress-free reference.
+    /// Make the current configuration (the nodes' positions) the stress-free reference.
     #[pyo3(name = "setRefConf")]
     fn set_ref_conf(&self, py: Python<'_>) -> PyResult<()> {
-        self.with(py, |t, st| {
-            let x = t.corners(&st.pos);
-            t.reference = Some(crate::fem::Reference::of(&x).map_err(sim_err)?);
-            Ok(())
-        })
+        let attached = match &*self.body.borrow(py).inner.lock().unwrap() {
+            BodyInner::Attached(h, id, _) => Some((h.clone(), *id)),
+            _ => None,
+        };
+        match attached {
+            Some((h, id)) => {
+                let mut g = h.lock(py);
+                let s = scene3(&mut g)?;
+                let nodes = match s.bodies.get(id).map(|b| &b.shape) {
+                    Some(Shape3::TriElement(t)) => t.nodes,
+                    _ => return Err(PyTypeError::new_err("not a TriElement")),
+                };
+                let x = node_positions(&s.fem, &nodes).ok_or_else(|| {
+                    PyIndexError::new_err(format!("TriElement #{id} names a node that O.nodes does not have"))
+                })?;
+                let r = crate::fem::Reference::of(&x).map_err(sim_err)?;
+                if let Some(Shape3::TriElement(t)) = s.bodies.get_mut(id).map(|b| &mut b.shape) {
+                    t.reference = Some(r);
+                }
+                Ok(())
+            }
+            None => self.with(py, |t, st| {
+                let x = t.corners(&st.pos);
+                t.reference = Some(crate::fem::Reference::of(&x).map_err(sim_err)?);
+                Ok(())
+            }),
+        }
     }
     /// Cauchy membrane stress (world axes, a `Matrix3`) with the FEMdriver's constants; None
     /// without a driver or before the first step.
@@ -679,8 +709,9 @@ impl PyTriElement {
     }
 }
 
-const FEM_ATTRS: [&str; 13] = [
+const FEM_ATTRS: [&str; 14] = [
     "damping",
+    "tensionOnly",
     "young",
     "nu",
     "thickness",
@@ -704,6 +735,7 @@ pub(crate) fn get_attr(py: Python<'_>, d: &FemDriver, name: &str) -> PyResult<Op
         "nu" => d.nu.into_py_any(py)?,
         "thickness" => d.thickness.into_py_any(py)?,
         "gravity" => Py::new(py, Vector3::from_arr(d.gravity))?.into_any(),
+        "tensionOnly" => d.tension_only.into_py_any(py)?,
         "maxVelocitySq" => d.max_velocity_sq.into_py_any(py)?,
         "bending" | "rotIncr" => false.into_py_any(py)?,
         "bendThickness" => 0.0.into_py_any(py)?,
@@ -752,6 +784,7 @@ pub(crate) fn set_attr(d: &mut FemDriver, name: &str, v: &Bound<'_, PyAny>) -> P
             d.thickness = x;
         }
         "gravity" => d.gravity = super::engines::vec_arg(v, "gravity")?,
+        "tensionOnly" => d.tension_only = arg_bool(v, name)?,
         "bending" | "rotIncr" => {
             if arg_bool(v, name)? {
                 return Err(PyValueError::new_err(format!(
@@ -790,7 +823,9 @@ pub(crate) fn set_attr(d: &mut FemDriver, name: &str, v: &Bound<'_, PyAny>) -> P
 /// `thickness`), the contact forces its triangles received split by the barycentric coordinates of
 /// the contact points, the triangles' `surfLoad` and `gravity`; then leapfrog integration with
 /// local `damping`. Node masses left at 0 are lumped from the triangles (ρ t A/3, ρ the
-/// triangles' material density). `bending=True` (plate bending) is not available. Read-only
+/// triangles' material density). `tensionOnly=True` (the default): the membrane wrinkles instead
+/// of carrying compression (Pipkin's relaxed energy); False: plain Saint Venant–Kirchhoff in
+/// compression too. `bending=True` (plate bending) is not available. Read-only
 /// `maxVelocitySq`. Formulas: the crate's `sudodem::fem` documentation.
 #[pyclass(name = "FEMdriver", module = "sudodem._core", extends = PyEngine)]
 pub struct PyFemDriver;

@@ -10,6 +10,7 @@ pub mod containers;
 pub mod display;
 pub mod engines;
 pub mod fem;
+pub mod flex_compression;
 pub mod fwall;
 pub mod gjk;
 pub mod handle;
@@ -81,6 +82,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Bo1FacetAabb>()?;
     m.add_class::<Bo1TriElementAabb>()?;
     fem::register(m)?;
+    m.add_class::<flex_compression::PyFlexCompressionEngine>()?;
     m.add_class::<Ig2GjkParticle>()?;
     m.add_class::<Ig2WallGjkParticle>()?;
     m.add_class::<Ig2FacetGjkParticle>()?;

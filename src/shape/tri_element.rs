@@ -20,6 +20,9 @@ pub struct TriElement {
     facet: Facet,
     /// The nodes' velocities (the velocity of a point of the triangle is their barycentric mean).
     node_vel: [Vec3; 3],
+    /// The nodes' masses (for the effective mass of a contact).
+    #[serde(default)]
+    node_mass: [Real; 3],
     /// `halfThick`: radius of the ball swept over the triangle for contacts (0: a flat triangle).
     pub half_thick: Real,
     /// `surfLoad`: a pressure \[Pa\] on the side the normal points to (force −p A n, shared
@@ -48,6 +51,7 @@ impl TriElement {
                 nodes,
                 facet,
                 node_vel: [Vec3::zeros(); 3],
+                node_mass: [0.0; 3],
                 half_thick,
                 surf_load: 0.0,
                 reference: None,
@@ -62,11 +66,12 @@ impl TriElement {
     }
     /// Place the triangle on its nodes' positions `x` and velocities `v`; returns the new centroid.
     /// A triangle the nodes have collapsed keeps its last shape (an error names it).
-    pub fn place(&mut self, x: &[Vec3; 3], v: &[Vec3; 3]) -> Result<Vec3, SimError> {
+    pub fn place(&mut self, x: &[Vec3; 3], v: &[Vec3; 3], m: &[Real; 3]) -> Result<Vec3, SimError> {
         let (mut f, c) = Facet::from_world(*x)?;
         f.color = self.facet.color;
         self.facet = f;
         self.node_vel = *v;
+        self.node_mass = *m;
         Ok(c)
     }
     /// Current world positions of the corners, given the body position `pos`.
@@ -78,6 +83,17 @@ impl TriElement {
     pub fn point_velocity(&self, pos: &Vec3, p: &Vec3) -> Vec3 {
         let l = crate::fem::barycentric_clamped(&self.corners(pos), p);
         self.node_vel[0] * l[0] + self.node_vel[1] * l[1] + self.node_vel[2] * l[2]
+    }
+    /// Inertia of the material point of the triangle nearest `p` against a force applied there,
+    /// 1/Σ λᵢ²/mᵢ (a blocked node counts as infinitely heavy; 0 before the nodes have masses).
+    pub fn point_mass(&self, pos: &Vec3, p: &Vec3) -> Real {
+        let l = crate::fem::barycentric_clamped(&self.corners(pos), p);
+        let inv: Real = l.iter().zip(&self.node_mass).map(|(li, m)| if *m > 0.0 { li * li / m } else { 0.0 }).sum();
+        if inv > 0.0 {
+            1.0 / inv
+        } else {
+            Real::INFINITY
+        }
     }
     /// Mean of the nodes' velocities (the body's velocity).
     pub fn mean_velocity(&self) -> Vec3 {

@@ -217,5 +217,27 @@ def test_bad_membrane_input_is_named():
     O.engines = [FEMdriver(young=1e6, nu=0.3, thickness=1e-3), InteractionLoop([], [], [])]
     with pytest.raises(ValueError, match="after InteractionLoop"):
         O.run(1, True)
-    with pytest.raises(ValueError, match="dynamic = True"):
+    O.bodies[0].state.mass = 1.0
+    with pytest.raises(ValueError, match="cannot be dynamic"):
         O.bodies[0].dynamic = True
+
+
+def test_a_ball_on_a_damped_contact_settles_and_the_scene_draws(tmp_path):
+    """Viscous contact damping on membrane contacts uses the nodes' inertia (a particle's mass
+    would make the light nodes explode); POV-Ray draws the triangles."""
+    mem = build_drum(n=8)
+    m = RolFrictMat(Kn=1e5, Ks=5e4, density=2000.0, betan=0.5, betas=0.5)
+    sid = O.bodies.append(utils.sphere((0.0, 0.0, 0.05), 0.04, material=m))
+    drum_engines()
+    O.engines[-1].damping = 0.0
+    fem.damping = 0.2  # noqa: F821
+    O.run(20000, True)
+    st = O.bodies[sid].state
+    # (the contact damping takes the inertia of the membrane point, 1/Σ λᵢ²/mᵢ, with the particle's)
+    assert max(nd.vel.norm() for nd in O.nodes) < 5.0, "the nodes stayed bounded"
+    assert st.vel.norm() < 2.0 and min(nd.pos[2] for nd in O.nodes) < st.pos[2] < 0.05
+    from sudodem import pov
+    f = tmp_path / "s.pov"
+    n = pov.export(str(f))
+    text = f.read_text()
+    assert n == 1 + len(O.elements) and text.count("triangle {") == len(O.elements)

@@ -103,9 +103,7 @@ def test_environment_of_scripts(tmp_path):
     assert res["lsTmp"] == ["a", "b"]
     assert res["after_resetTime"] == [0, 0.0]
     assert res["after_load"] == it
-    for name, what in [("FlexCompressionEngine", "FlexCompressionEngine")]:
-        kind, msg = res["missing"][name]
-        assert kind == "NotYetAvailableError" and what in msg and "not yet available in sudodem" in msg, (name, msg)
+    assert res["missing"]["FlexCompressionEngine"] is None  # the membrane triaxial exists now
     assert res["missing"]["hertz"] is None  # SuperquadricsMat2 exists now
     assert res["missing"]["peri3d"] is None  # and Peri3dController
     assert res["missing"]["appendClumped"] is None  # and clumps
