@@ -17,13 +17,16 @@
 //! membrane and the plates, V = ½ Σ_triangles A (c_x n_x + c_y n_y) (divergence theorem with the
 //! field (x, y, 0), exact for flat triangles; the plates contribute nothing); the mean section
 //! A = V/h and equivalent radius r = √(A/π); the axial stress σz = mean over the active plates of
-//! F/A (compression positive); the lateral stress σr = Σ f·r̂ / Σ A_triangles, with f the contact
-//! forces the particles press the membrane with and r̂ the outward radial unit vector at the
-//! contact point.
+//! F/A (compression positive); the lateral stress σr = Σ f·r̂ / Σ A (n·r̂), with f the contact
+//! forces the particles press the membrane with, r̂ the outward radial unit vector at the contact
+//! point, and the sum below over the triangles (area A, normal n) their area projected on the
+//! radial directions (the membrane wrinkles and tilts as the specimen contracts).
 //!
 //! **Consolidation** (`z_servo = True`): the active plates servo σz to `goalz` as the
-//! `CompressionEngine`'s walls do: Δu = α (σ_goal A − F) / K per step (K = Σ kn of the plate's
-//! contacts), capped at `max_vel`. Consolidated (checked every `iterate_num_max` steps) when
+//! `CompressionEngine`'s walls do, both at the same inward speed: Δu = α Σ(σ_goal A − F) / Σ K
+//! per step (sums over the active plates, K = Σ kn of a plate's contacts), capped at `max_vel`
+//! (a common speed: the specimen's rigid motion along z, which no plate force resists, is not
+//! excited). Consolidated (checked every `iterate_num_max` steps) when
 //! |σz − goalz| ≤ `f_threshold`·goalz, |σr − goalr| ≤ `f_threshold`·goalr and the unbalanced
 //! force ≤ `unbf_tol`: the run stops after that step.
 //!
@@ -117,6 +120,7 @@ pub struct FlexCompressionEngine {
 struct Rig {
     plates: [usize; 2],
     rings: [Vec<u32>; 2],
+    nodes: Vec<u32>,
     elements: Vec<usize>,
     nbodies: usize,
 }
@@ -167,6 +171,12 @@ struct Measure {
 }
 
 impl FlexCompressionEngine {
+    /// A membrane triaxial (`isFlexible = True`) consolidating to `goalr`, `goalz` \[Pa\], with
+    /// SudoDEM's other defaults.
+    pub fn flexible(goalr: Real, goalz: Real) -> Self {
+        FlexCompressionEngine { is_flexible: true, goalr, goalz, ..Default::default() }
+    }
+
     fn err(what: String) -> SimError {
         SimError::Invalid(format!("FlexCompressionEngine: {what}"))
     }
@@ -236,7 +246,8 @@ impl FlexCompressionEngine {
                 "the membrane needs a bottom and a top ring of nodes (a tube between the plates)".into(),
             ));
         }
-        self.rig = Some(Rig { plates: [walls[0].0, walls[1].0], rings, elements, nbodies: ctx.bodies.len() });
+        let nodes = (0..used.len()).filter(|&k| used[k]).map(|k| k as u32).collect();
+        self.rig = Some(Rig { plates: [walls[0].0, walls[1].0], rings, nodes, elements, nbodies: ctx.bodies.len() });
         let v = self.enclosed_volume(ctx);
         if !(v > 0.0) {
             return Err(Self::err(format!(
@@ -292,11 +303,17 @@ impl FlexCompressionEngine {
                 }
             }
         }
+        // the membrane's area projected on the radial directions, Σ A (n·r̂)
         let lateral_area = rig
             .elements
             .iter()
             .filter_map(|&e| match &ctx.bodies[e].shape {
-                Shape3::TriElement(t) => Some(t.area()),
+                Shape3::TriElement(t) => {
+                    let mut r = ctx.bodies[e].state.pos - axis;
+                    r.z = 0.0;
+                    let n = r.norm();
+                    (n > 0.0).then(|| t.area() * t.normal().dot(&(r / n)))
+                }
                 _ => None,
             })
             .sum();
@@ -398,22 +415,37 @@ impl FlexCompressionEngine {
                 for &k in &active {
                     speed[k] = total / active.len() as Real;
                 }
-            } else {
+            } else if !active.is_empty() {
+                // both plates move alike (the specimen's rigid motion along z is not servoed)
+                let df: Real = active.iter().map(|&k| self.goalz * area - m.force[k]).sum();
+                let kk: Real = active.iter().map(|&k| m.stiffness[k]).sum();
+                let v = if kk > 0.0 {
+                    self.gain_alpha * df / (kk * dt)
+                } else if df > 0.0 {
+                    self.max_vel
+                } else {
+                    0.0
+                };
                 for &k in &active {
-                    let df = self.goalz * area - m.force[k];
-                    let v = if m.stiffness[k] > 0.0 {
-                        self.gain_alpha * df / (m.stiffness[k] * dt)
-                    } else if df > 0.0 {
-                        self.max_vel
-                    } else {
-                        0.0
-                    };
                     speed[k] = v.clamp(-self.max_vel, self.max_vel);
                 }
             }
         }
+        // The plates bound the membrane: a node that went past a plate is put back on it and
+        // moves with it (the membrane slides on the caps, it cannot fold over them).
+        let plate_vz = [speed[0], -speed[1]];
+        for &k in &rig.nodes {
+            let n = &mut ctx.fem.nodes[k as usize];
+            if n.pos.z < zb {
+                n.pos.z = zb;
+                n.vel.z = n.vel.z.max(plate_vz[0]);
+            } else if n.pos.z > zt {
+                n.pos.z = zt;
+                n.vel.z = n.vel.z.min(plate_vz[1]);
+            }
+        }
         for k in 0..2 {
-            let vz = if k == 0 { speed[k] } else { -speed[k] };
+            let vz = plate_vz[k];
             self.external_work += m.force[k] * speed[k] * dt;
             let b = &mut ctx.bodies[rig.plates[k]];
             b.state.vel = Vec3::new(0.0, 0.0, vz);
