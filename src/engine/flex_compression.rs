@@ -359,7 +359,7 @@ impl FlexCompressionEngine {
                 "while z_servo = True, must be a finite axial stress >= 0 [Pa] (compression positive)",
             ));
         }
-        if !self.z_servo && !(self.goalz != 0.0 && self.goalz.is_finite()) {
+        if !self.z_servo && (self.goalz == 0.0 || !self.goalz.is_finite()) {
             return Err(SimError::range("goalz", self.goalz, "with z_servo = False, goalz is the axial strain rate [1/s]: must be finite and non-zero (> 0 compresses)"));
         }
         if !(self.gain_alpha > 0.0 && self.gain_alpha <= 1.0) {

@@ -150,9 +150,9 @@ pub(crate) fn set_attr(c: &mut FlexCompressionEngine, name: &str, v: &Bound<'_, 
 /// file='recordData', bottom_wall_activated=True, top_wall_activated=True, Confining=True)`: the
 /// triaxial test of a cylindrical specimen in a flexible membrane (set `isFlexible=True`; the
 /// rigid-cylinder mode is not available). The specimen stands between two `utils.wall`s of axis z
-/// inside a `CylindricalWall` membrane moved by a `FEMdriver`; `goalr` [Pa] is applied to the
-/// membrane as a follower pressure; the plates servo the axial stress to `goalz` [Pa] and the run
-/// stops when consolidated; with `z_servo=False`, `goalz` is the axial strain rate [1/s] of a
+/// inside a `CylindricalWall` membrane moved by a `FEMdriver`; `goalr` \[Pa\] is applied to the
+/// membrane as a follower pressure; the plates servo the axial stress to `goalz` \[Pa\] and the run
+/// stops when consolidated; with `z_servo=False`, `goalz` is the axial strain rate \[1/s\] of a
 /// drained compression that stops at `target_strain`. Compression positive. `getStress()`,
 /// `getBoxVolume()`, `getParticleVolume()`, `fix_wall()`, `free_wall()`; read-only `height`,
 /// `height0`, `radius` (√(V/(πh))), `wall_radius0`, `strain` (axial, radial, volumetric),
@@ -169,7 +169,7 @@ impl PyFlexCompressionEngine {
         let e = Engine::FlexCompression(Box::default());
         Ok(PyClassInitializer::from(detached(e, kwargs, "FlexCompressionEngine", vec![], &[])?).add_subclass(Self))
     }
-    /// `Vector3(σr, σr, σz)` [Pa], compression positive: the lateral stress the particles press
+    /// `Vector3(σr, σr, σz)` \[Pa\], compression positive: the lateral stress the particles press
     /// the membrane with and the axial stress on the plates (measured at the engine's last step).
     #[pyo3(name = "getStress")]
     fn get_stress(slf: PyRef<'_, Self>, py: Python<'_>) -> PyResult<Vector3> {
@@ -178,7 +178,7 @@ impl PyFlexCompressionEngine {
             _ => Err(PyValueError::new_err("not a FlexCompressionEngine")),
         })
     }
-    /// Volume enclosed by the membrane and the plates [m³] (at the engine's last step).
+    /// Volume enclosed by the membrane and the plates \[m³\] (at the engine's last step).
     #[pyo3(name = "getBoxVolume")]
     fn get_box_volume(slf: PyRef<'_, Self>, py: Python<'_>) -> PyResult<f64> {
         slf.as_super().with(py, |s, _| match &s.engine {
@@ -186,7 +186,7 @@ impl PyFlexCompressionEngine {
             _ => Err(PyValueError::new_err("not a FlexCompressionEngine")),
         })
     }
-    /// Total volume of the particles of the scene [m³].
+    /// Total volume of the particles of the scene \[m³\].
     #[pyo3(name = "getParticleVolume")]
     fn get_particle_volume(&self, py: Python<'_>) -> PyResult<f64> {
         let h = super::omega::global(3);
