@@ -521,21 +521,26 @@ impl CompressionEngine {
 
     /// Append one line to the record file (a header first when the file is new or empty).
     fn write_record(&self, row: &[Real]) -> Result<(), SimError> {
-        let err =
-            |e: std::io::Error| SimError::Invalid(format!("CompressionEngine: cannot write file {:?}: {e}", self.file));
-        let path = std::path::Path::new(&self.file);
-        let new = std::fs::metadata(path).map(|m| m.len() == 0).unwrap_or(true);
-        let mut f = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(err)?;
-        let mut line = String::new();
-        if new {
-            line.push_str(RECORD_HEADER);
-            line.push('\n');
-        }
-        let cells: Vec<String> = row.iter().map(|x| format!("{x:.10e}")).collect();
-        line.push_str(&cells.join(" "));
-        line.push('\n');
-        f.write_all(line.as_bytes()).map_err(err)
+        append_record("CompressionEngine", &self.file, RECORD_HEADER, row)
     }
+}
+
+/// Append one line of numbers to the text record `file` of engine `engine`, with `header` first
+/// when the file is new or empty (the record files of the triaxial engines).
+pub(crate) fn append_record(engine: &str, file: &str, header: &str, row: &[Real]) -> Result<(), SimError> {
+    let err = |e: std::io::Error| SimError::Invalid(format!("{engine}: cannot write file {file:?}: {e}"));
+    let path = std::path::Path::new(file);
+    let new = std::fs::metadata(path).map(|m| m.len() == 0).unwrap_or(true);
+    let mut f = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(err)?;
+    let mut line = String::new();
+    if new {
+        line.push_str(header);
+        line.push('\n');
+    }
+    let cells: Vec<String> = row.iter().map(|x| format!("{x:.10e}")).collect();
+    line.push_str(&cells.join(" "));
+    line.push('\n');
+    f.write_all(line.as_bytes()).map_err(err)
 }
 
 /// The record file's header: iteration, time, strains (compression positive), axis stresses,

@@ -43,7 +43,6 @@ use crate::error::SimError;
 use crate::math::{Real, Vec3, D3};
 use crate::shape::{ParticleVolume, Shape3, ShapeSet};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 
 /// The record file's header: iteration, time, strains (axial, radial, volumetric; compression
 /// positive), lateral and axial stress, p = (2σr + σz)/3, q = σz − σr \[Pa\], void ratio,
@@ -531,19 +530,7 @@ impl FlexCompressionEngine {
     }
 
     fn write_record(&self, row: &[Real]) -> Result<(), SimError> {
-        let err = |e: std::io::Error| Self::err(format!("cannot write file {:?}: {e}", self.file));
-        let path = std::path::Path::new(&self.file);
-        let new = std::fs::metadata(path).map(|m| m.len() == 0).unwrap_or(true);
-        let mut f = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(err)?;
-        let mut line = String::new();
-        if new {
-            line.push_str(FLEX_RECORD_HEADER);
-            line.push('\n');
-        }
-        let cells: Vec<String> = row.iter().map(|x| format!("{x:.10e}")).collect();
-        line.push_str(&cells.join(" "));
-        line.push('\n');
-        f.write_all(line.as_bytes()).map_err(err)
+        super::compression::append_record("FlexCompressionEngine", &self.file, FLEX_RECORD_HEADER, row)
     }
 
     /// Total volume of the particles (`getParticleVolume()`).

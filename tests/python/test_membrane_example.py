@@ -31,3 +31,19 @@ def test_membrane_impact_example(tmp_path):
     assert s["time_of_max_deflection_s"] > s["first_impact_expected_s"] == pytest.approx(math.sqrt(0.1 / 9.81))
     assert s["max_deflection_m"] > s["sag_under_own_weight_m"]
     assert (out / "deflection.png").exists() and list((out / "vtk").glob("*membranes*.vtu"))
+
+
+@pytest.mark.parametrize("mode", ["perpendicular", "vertical"])
+def test_landslide_example(tmp_path, mode):
+    """The landslide (Section 7.5, reduced): the rocks settle, slide and reach the barrier, which
+    deflects downstream; its bottom and side edges stay fixed."""
+    pytest.importorskip("matplotlib")
+    out = tmp_path / mode
+    r = run_subprocess([str(BIN / "sudodem"), "-x", str(ROOT / "examples" / "landslide.py"), mode, str(out), "60",
+                        "9000"], timeout=600, cwd=str(tmp_path), env={"PATH": "/usr/bin:/bin"})
+    assert r.returncode == 0, r.stderr[-2000:]
+    s = json.loads((out / "summary.json").read_text())
+    assert s["rocks"] == 60 and s["barrier_triangles"] == 300 and s["barrier_nodes"] == 176
+    assert s["max_barrier_deflection_m"] > 0.02 and s["front_x_m"] > 3.5   # the slide reached the barrier at x = 4
+    assert s["rocks_retained"] + s["rocks_passed"] == 60
+    assert (out / "barrier.png").exists() and list((out / "vtk").glob("*membranes*.vtu"))
