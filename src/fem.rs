@@ -94,6 +94,9 @@ pub struct FemState {
     /// again).
     #[serde(skip)]
     pub version: u64,
+    /// The surface loads' share of `node_forces` in the last step (for their work).
+    #[serde(skip)]
+    pub load_forces: Vec<Vec3>,
 }
 
 impl FemState {

@@ -54,6 +54,10 @@ pub struct EnergyTracker {
     /// Minus the work the deforming periodic cell did on the packing (`velGradWork`, YADE's
     /// name and sign: the total of the energies stays constant).
     pub vel_grad_work: Real,
+    /// Minus the work of the membranes' surface loads on the nodes (`surfLoadWork`, same sign
+    /// convention).
+    #[serde(default)]
+    pub surface_load_work: Real,
 }
 
 impl<D: Space> Default for Forces<D> {

@@ -589,6 +589,7 @@ impl<D: Space> Scene<D> {
             e.push(("kinFEM", crate::engine::FemDriver::kinetic_energy(&self.fem)));
             e.push(("elastFEM", el));
             e.push(("gravFEM", pot));
+            e.push(("surfLoadWork", self.energy.surface_load_work));
         }
         e
     }

@@ -163,7 +163,16 @@ fn a_pressurised_spherical_membrane_reaches_the_equibiaxial_radius() {
     let d = FemDriver::new(young, nu, t, 0.0, [0.0; 3]);
     let dt_crit = d.critical_dt(&s.bodies, &s.materials, &s.fem).unwrap();
     s.dt = 0.3 * dt_crit;
+    s.energy.enabled = true;
     s.run(12_000).unwrap();
+    // the pressure's work went into strain energy, kinetic energy and the damping
+    let e = s.energies();
+    let get = |k: &str| e.iter().find(|x| x.0 == k).unwrap().1;
+    let (w, el) = (-get("surfLoadWork"), get("elastFEM"));
+    let total: Real = e.iter().map(|x| x.1).sum();
+    assert!(w > el && el > 0.0, "work {w}, strain energy {el}");
+    // measured 3.1e-5
+    assert!(total.abs() < 1e-4 * w, "energy balance off by {total} of the load's work {w}");
     let k = young * t / ((1.0 - nu) * p * r0);
     // k (λ² − 1) = λ  →  λ = (1 + √(1 + 4k²)) / (2k)
     let lam = (1.0 + (1.0 + 4.0 * k * k).sqrt()) / (2.0 * k);

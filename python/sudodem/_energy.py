@@ -45,8 +45,9 @@ class EnergyTracker:
     def clear(self):
         from . import _core
         _core.Omega(self._dim)._clear_energy()
-        for k in ("plastDissip", "viscDamp", "nonviscDamp"):
-            self._d[k] = 0.0
+        for k in ("plastDissip", "viscDamp", "nonviscDamp", "velGradWork", "surfLoadWork"):
+            if k in self._d:
+                self._d[k] = 0.0
 
     def __repr__(self):
         return "EnergyTracker(" + ", ".join(f"{k}={v:.6g}" for k, v in self._d.items()) + ")"

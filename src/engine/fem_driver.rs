@@ -195,6 +195,8 @@ impl FemDriver {
         for (f, n) in fem.node_forces.iter_mut().zip(&fem.nodes) {
             *f = g * n.mass;
         }
+        fem.load_forces.clear();
+        fem.load_forces.resize(fem.nodes.len(), Vec3::zeros());
         let mut energy = 0.0;
         for b in bodies.iter().filter(|b| !b.erased) {
             let Some(t) = element(b) else { continue };
@@ -212,6 +214,7 @@ impl FemDriver {
                 let f = cross * (-t.surf_load / 6.0);
                 for n in &t.nodes {
                     fem.node_forces[*n as usize] += f;
+                    fem.load_forces[*n as usize] += f;
                 }
             }
         }
@@ -239,8 +242,10 @@ impl FemDriver {
         let (dt, alpha) = (ctx.dt, self.damping);
         let mut vmax2: Real = 0.0;
         let mut dissipated = 0.0;
+        let mut load_work = 0.0;
         for (k, (node, f)) in fem.nodes.iter_mut().zip(&fem.node_forces).enumerate() {
             let v0 = node.vel;
+            let fl = fem.load_forces[k];
             for d in 0..3 {
                 if node.blocked_trans(d) {
                     continue;
@@ -253,6 +258,8 @@ impl FemDriver {
                     dissipated += node.mass * da * (node.vel[d] + 0.5 * a * dt) * dt;
                 }
                 node.vel[d] += a * dt;
+                // the surface load's work at the mean velocity of the step
+                load_work += fl[d] * 0.5 * (v0[d] + node.vel[d]) * dt;
             }
             node.pos += node.vel * dt;
             if !(node.pos.iter().chain(node.vel.iter()).all(|x| x.is_finite())) {
@@ -265,6 +272,7 @@ impl FemDriver {
         }
         if ctx.energy.enabled {
             ctx.energy.local_damping += dissipated;
+            ctx.energy.surface_load_work -= load_work;
         }
         self.max_velocity_sq = vmax2;
         place_elements(ctx.bodies, fem)
