@@ -16,7 +16,8 @@ pub struct Forces<D: Space> {
     pub perm: Vec<(D::V, D::A)>,
     any_perm: bool,
     /// Forces of the real contacts of the last step, in interaction order, as consecutive
-    /// parts (one per parallel task; the interaction loop's force assembly reads them in order).
+    /// parts (one per fixed chunk of the interaction list, reused from step to step; the
+    /// interaction loop's force assembly reads them in order).
     #[serde(skip)]
     pub records: Vec<Vec<ContactForce<D>>>,
 }

@@ -309,9 +309,14 @@ impl InteractionLoop {
             records[0].clear();
             records[0].extend(list.iter_mut().filter_map(step));
         } else {
+            // Fixed chunks of the list, each filling its own record buffer (kept from step to step:
+            // a warm step allocates nothing); the chunks do not depend on the number of threads.
             use rayon::prelude::*;
-            records.clear();
-            records.extend(list.par_iter_mut().with_min_len(min_len).filter_map(step).collect_vec_list());
+            records.resize_with(list.len().div_ceil(min_len), Vec::new);
+            list.par_chunks_mut(min_len).zip(records.par_iter_mut()).for_each(|(chunk, out)| {
+                out.clear();
+                out.extend(chunk.iter_mut().filter_map(step));
+            });
         }
         self.spheres = spheres;
         self.poses = poses;
