@@ -18,7 +18,7 @@ from sudodem import (O, Vector3, Node, FEMdriver, RolFrictMat, PolySuperellipsoi
                      Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom,
                      Ig2_GJKParticle_GJKParticle_GJKParticleGeom, Ig2_Sphere_Sphere_ScGeom,
                      Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys)
-from sudodem._fem_utils import NewMembrane, CylindricalWall
+from sudodem._fem_utils import NewMembrane, CylindricalWall, membraneFromMesh
 
 G = 9.81
 
@@ -241,3 +241,86 @@ def test_a_ball_on_a_damped_contact_settles_and_the_scene_draws(tmp_path):
     n = pov.export(str(f))
     text = f.read_text()
     assert n == 1 + len(O.elements) and text.count("triangle {") == len(O.elements)
+
+
+def _hencky_coefficient(nu, n=2000):
+    """w0 / (a (q a / E t)^(1/3)) of Hencky's clamped circular membrane under uniform pressure,
+    by shooting on the nondimensional Föppl–Hencky equation s'' + 3 s'/x + 1/(8 s²) = 0 (s the
+    radial membrane force over E t (q a / E t)^(2/3), x = r/a), s'(0) = 0 and u(a) = 0, i.e.
+    s'(1) + (1 − ν) s(1) = 0; then w0 = ∫ x / (2 s) dx over [0, 1]. RK4, bisection on s(0).
+    Returns the coefficients of w0 and of w at r = a/2 (the integral over [1/2, 1])."""
+    def shoot(s0):
+        x0 = 1e-3
+        c = -1.0 / (64 * s0 * s0)          # the series start s = s0 + c x²
+        y = [s0 + c * x0 * x0, 2 * c * x0, x0 * x0 / (4 * s0)]
+        h = (1.0 - x0) / n
+
+        def f(x, y):
+            return [y[1], -3 * y[1] / x - 1.0 / (8 * y[0] * y[0]), x / (2 * y[0])]
+        x, at_half = x0, None
+        for _ in range(n):
+            if at_half is None and x + h > 0.5:
+                at_half = y[2] + (0.5 - x) * x / (2 * y[0])
+            k1 = f(x, y)
+            k2 = f(x + h / 2, [y[i] + h / 2 * k1[i] for i in range(3)])
+            k3 = f(x + h / 2, [y[i] + h / 2 * k2[i] for i in range(3)])
+            k4 = f(x + h, [y[i] + h * k3[i] for i in range(3)])
+            y = [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(3)]
+            x += h
+        return y[1] + (1 - nu) * y[0], y[2], y[2] - at_half
+    lo, hi = 0.1, 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if shoot(mid)[0] > 0:
+            hi = mid
+        else:
+            lo = mid
+    return shoot(0.5 * (lo + hi))[1:]
+
+
+def test_a_clamped_circular_membrane_under_pressure_deflects_as_hencky_solved_it():
+    """Hencky's problem (1915): a clamped circular membrane (no bending) under a uniform pressure q
+    deflects at its centre by w0 = f(ν) a (q a / E t)^(1/3); f(0.3) = 0.6534 from the shooting
+    above (0.653 in the literature). The membrane: a disc of 10 rings of triangles built with
+    membraneFromMesh, its rim fixed, surfLoad = q, relaxed by the FEMdriver's damping."""
+    a, E, t, nu, q, K = 0.5, 1e6, 1e-3, 0.3, 10.0, 10
+    coef, coef_half = _hencky_coefficient(nu)
+    assert coef == pytest.approx(0.6534, abs=5e-4)
+    verts, rings = [(0.0, 0.0, 0.0)], [[0]]
+    for k in range(1, K + 1):
+        rings.append([])
+        for i in range(6 * k):
+            th = 2 * math.pi * i / (6 * k)
+            verts.append((a * k / K * math.cos(th), a * k / K * math.sin(th), 0.0))
+            rings[-1].append(len(verts) - 1)
+    tris = [(0, rings[1][i], rings[1][(i + 1) % 6]) for i in range(6)]
+    for k in range(2, K + 1):
+        inner, outer = rings[k - 1], rings[k]
+        i = j = 0
+        while i < len(inner) or j < len(outer):   # zip the two rings by angle, counter-clockwise
+            if j < len(outer) and (i >= len(inner) or (j + 1) / len(outer) <= (i + 1) / len(inner)):
+                tris.append((inner[i % len(inner)], outer[j], outer[(j + 1) % len(outer)]))
+                j += 1
+            else:
+                tris.append((inner[i], outer[j % len(outer)], inner[(i + 1) % len(inner)]))
+                i += 1
+    mem = RolFrictMat(Kn=1e5, Ks=5e4, density=1000.0)
+    O.materials.append(mem)
+    O.bodies.append(membraneFromMesh(verts, tris, mem))
+    assert all(e.shape.normal[2] > 0 for e in O.elements)
+    for e in O.elements:
+        e.shape.surfLoad = q          # pushes along −n: down
+    for k in rings[K]:
+        O.nodes[k].blockedDOFs = 'xyz'
+    fem = FEMdriver(young=E, nu=nu, thickness=t, damping=0.6)
+    O.engines = [ForceResetter(), fem]
+    O.dt = 0.5 * fem.criticalDt()
+    O.run(8000, True)
+    assert max(n.vel.norm() for n in O.nodes) < 1e-9
+    w0 = -O.nodes[0].pos[2]
+    hencky = coef * a * (q * a / (E * t)) ** (1 / 3)
+    # measured: 0.26 % above (331 nodes; the faceted membrane is slightly softer)
+    assert w0 == pytest.approx(hencky, rel=1e-2)
+    # the shape: the ring half way out lies on Hencky's profile (all its nodes; measured 0.31 %)
+    for k in rings[K // 2]:
+        assert -O.nodes[k].pos[2] == pytest.approx(coef_half * a * (q * a / (E * t)) ** (1 / 3), rel=1e-2)
