@@ -47,6 +47,77 @@ pub fn _sphere(
     Ok(PyBody { inner: std::sync::Mutex::new(BodyInner::Own3(b, Some(material.clone().unbind()))) })
 }
 
+/// Many spheres at once, appended to the 3D scene (`utils.spheres`): centres an (n, 3) array,
+/// radii an (n,) array or one number, one material (appended to `O.materials` if it is not
+/// there); returns the new ids as an (n,) array. Every sphere gets the checks of `_sphere`; an
+/// error names the row and leaves the scene unchanged.
+#[pyfunction]
+#[pyo3(signature = (centers, radii, material, fixed = false, mask = 1, color = None))]
+pub fn _spheres<'py>(
+    py: Python<'py>,
+    centers: numpy::PyReadonlyArray2<'py, f64>,
+    radii: &Bound<'py, PyAny>,
+    material: &Bound<'py, PyAny>,
+    fixed: bool,
+    mask: i32,
+    color: Option<(f64, f64, f64)>,
+) -> PyResult<Bound<'py, numpy::PyArray1<i64>>> {
+    use numpy::{IntoPyArray, PyArrayMethods};
+    let c = centers.as_array();
+    if c.ncols() != 3 {
+        return Err(PyValueError::new_err(format!("centers has shape {:?}: must be (n, 3)", c.shape())));
+    }
+    let n = c.nrows();
+    let r: Vec<f64> = if let Ok(x) = radii.extract::<f64>() {
+        vec![x; n]
+    } else {
+        let a = radii.cast::<numpy::PyArray1<f64>>().map_err(|_| {
+            PyTypeError::new_err(format!("radii must be a number or a 1-d float array, got {}", type_name(radii)))
+        })?;
+        let v = a.readonly().as_array().to_vec();
+        if v.len() != n {
+            return Err(PyValueError::new_err(format!("radii has {} values for {n} centers", v.len())));
+        }
+        v
+    };
+    let rho = mat_density(py, material)?;
+    let h = global(3);
+    let mid = super::containers::material_index(py, &h, material)?;
+    let mut bodies = Vec::with_capacity(n);
+    for k in 0..n {
+        let p = [c[(k, 0)], c[(k, 1)], c[(k, 2)]];
+        if !p.iter().all(|x| x.is_finite()) {
+            return Err(PyValueError::new_err(format!("centers[{k}] = {p:?} is not finite")));
+        }
+        let shape = crate::shape::Sphere::new(r[k])
+            .map_err(|e| PyValueError::new_err(format!("radii[{k}]: {}", sim_err(e).value(py))))?;
+        let m = rho * shape.volume();
+        let st = crate::body::State::<D3> {
+            pos: p.into(),
+            mass: m,
+            inertia: nalgebra::Vector3::repeat(shape.sphere_inertia(m)),
+            ..Default::default()
+        };
+        let mut b = crate::body::Body::new(crate::shape::Shape3::Sphere(shape), mid, st);
+        finish_body(&mut b, None, fixed, mask, color)
+            .map_err(|e| PyValueError::new_err(format!("sphere {k}: {}", e.value(py))))?;
+        bodies.push(b);
+    }
+    let mut g = h.lock(py);
+    let super::handle::AnyScene::D3(s) = &mut *g else {
+        return Err(PyTypeError::new_err("utils.spheres makes 3D spheres: this is a 2D scene"));
+    };
+    for b in &bodies {
+        s.validate_body(b).map_err(sim_err)?;
+    }
+    let first = s.bodies.len() as i64;
+    s.bodies.reserve(n);
+    for b in bodies {
+        s.add_body(b).map_err(sim_err)?;
+    }
+    Ok((first..first + n as i64).collect::<Vec<i64>>().into_pyarray(py))
+}
+
 /// A disk body, 2D (not yet in the scene).
 #[pyfunction]
 #[pyo3(signature = (center, radius, material, z_dim = 1.0, dynamic = None, fixed = false, mask = 1, color = None))]

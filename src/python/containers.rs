@@ -16,6 +16,12 @@ use pyo3::types::{PyList, PyTuple};
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
+/// The id in the scene `h` of the Python material object `m` (appended to `O.materials` if it
+/// is not there).
+pub(crate) fn material_index(py: Python<'_>, h: &Arc<SceneHandle>, m: &Bound<'_, PyAny>) -> PyResult<usize> {
+    material_id(py, h, Some(&m.clone().unbind()))
+}
+
 /// Resolve a body's material object to a material id of the scene (appending it if needed).
 fn material_id(py: Python<'_>, h: &Arc<SceneHandle>, m: Option<&Py<PyAny>>) -> PyResult<usize> {
     let Some(m) = m else {

@@ -173,6 +173,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(measure::_particles_volume, m)?)?;
     m.add_function(wrap_pyfunction!(measure::_particles_box, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_kinetic_energy, m)?)?;
+    m.add_function(wrap_pyfunction!(constructors::_spheres, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_critical_time_step, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::_rayleigh_time_step, m)?)?;
     m.add_function(wrap_pyfunction!(constructors::set_num_threads, m)?)?;
