@@ -1,9 +1,10 @@
 """How the sphere step scales with the number of particles (issue 18, item 4).
 
-A simple-cubic block of n³ spheres (r = 5 mm, spacing 2r: every sphere touches its neighbours,
-about 13 potential pairs per sphere) stands on a wall under gravity (FrictMat E = 1e7 Pa, local
-damping 0.3, dt = 1e-5 s); it is built with the bulk constructor ``utils.spheres``, run WARMUP
-steps, then STEPS timed steps. Each size and thread count runs in its own process, so that its
+A simple-cubic block of n³ spheres (r = 5 mm, spacing 0.999·2r: every sphere presses on its six
+neighbours, 3 contacts and about 12 potential pairs per sphere) held by a box of six walls
+(FrictMat E = 1e7 Pa, local damping 0.3, no gravity, dt = 1e-5 s): the same state, with the same
+contacts, whatever n. It is built with the bulk constructor ``utils.spheres``, run WARMUP steps,
+then STEPS timed steps. Each size and thread count runs in its own process, so that its
 peak resident memory is its own. Reported per run: build time, µs per particle-step (wall and
 CPU), peak RSS and (peak RSS − RSS after import) / N, interactions.
 
@@ -41,17 +42,21 @@ def one(n_side, threads, steps, warmup):
     r = 0.005
     t0 = time.time()
     idx = np.indices((n_side, n_side, n_side)).reshape(3, -1).T.astype(float)
-    centers = (2 * idx + 1) * r
+    a = 0.999 * r
+    centers = (2 * idx + 1) * a
     mat = FrictMat(young=1e7, poisson=0.3, frictionAngle=0.5, density=2600.0)
     O.materials.append(mat)
-    O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=mat))
+    side = 2 * n_side * a
+    for axis in range(3):
+        O.bodies.append(utils.wall(0.0, axis=axis, sense=1, material=mat))
+        O.bodies.append(utils.wall(side, axis=axis, sense=-1, material=mat))
     utils.spheres(centers, r, material=mat)
     O.engines = [
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=0.1 * r),
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
                         [Law2_ScGeom_FrictPhys_CundallStrack()]),
-        NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81)),
+        NewtonIntegrator(damping=0.3),
     ]
     O.dt = 1e-5
     build_s = time.time() - t0
@@ -100,7 +105,7 @@ def main(sides):
         a2.set_xlabel("particles N")
         a2.set_ylabel("peak RSS growth / N [bytes]")
         a2.legend(fontsize=8)
-        fig.suptitle("spheres: simple-cubic block on a wall", fontsize=10)
+        fig.suptitle("spheres: a pressed simple-cubic block in a box", fontsize=10)
         fig.tight_layout()
         fig.savefig(os.path.join(res, "scaling.png"), dpi=120)
     except ImportError:
