@@ -74,7 +74,7 @@ impl Space for D3 {
     #[inline]
     fn deforming_point(b: &Body<D3>, p: &Vec3) -> Option<(Vec3, Real)> {
         match &b.shape {
-            Shape3::TriElement(t) => Some((t.point_velocity(&b.state.pos, p), t.point_mass(&b.state.pos, p))),
+            Shape3::TriElement(t) => Some(t.point_motion(&b.state.pos, p)),
             _ => None,
         }
     }

@@ -322,13 +322,7 @@ impl CompressionEngine {
 
     /// Axial strain rate of the shear at iteration `iter` (with the ramp).
     fn shear_rate(&self, iter: u64) -> Real {
-        let start = self.phase_start.unwrap_or(iter);
-        if self.ramp_interval == 0 || self.ramp_chunks <= 1 {
-            return self.goal[2];
-        }
-        let done = iter.saturating_sub(start);
-        let chunk = (done * self.ramp_chunks / self.ramp_interval + 1).min(self.ramp_chunks);
-        self.goal[2] * chunk as Real / self.ramp_chunks as Real
+        ramped_rate(self.goal[2], self.phase_start.unwrap_or(iter), iter, self.ramp_interval, self.ramp_chunks)
     }
 
     /// Engineering strains of the current box from the phase's initial one, and ε_v.
@@ -523,6 +517,16 @@ impl CompressionEngine {
     fn write_record(&self, row: &[Real]) -> Result<(), SimError> {
         append_record("CompressionEngine", &self.file, RECORD_HEADER, row)
     }
+}
+
+/// The shear's strain rate at iteration `iter` of a phase started at `start`: `rate` raised in
+/// `chunks` equal steps over the first `interval` iterations (the full rate without a ramp).
+pub(crate) fn ramped_rate(rate: Real, start: u64, iter: u64, interval: u64, chunks: u64) -> Real {
+    if interval == 0 || chunks <= 1 {
+        return rate;
+    }
+    let chunk = (iter.saturating_sub(start) * chunks / interval + 1).min(chunks);
+    rate * chunk as Real / chunks as Real
 }
 
 /// Append one line of numbers to the text record `file` of engine `engine`, with `header` first

@@ -321,12 +321,7 @@ impl FlexCompressionEngine {
 
     fn shear_rate(&self, iter: u64) -> Real {
         let start = self.phase_start.unwrap_or(iter);
-        if self.ramp_interval == 0 || self.ramp_chunks <= 1 {
-            return self.goalz;
-        }
-        let done = iter.saturating_sub(start);
-        let chunk = (done * self.ramp_chunks / self.ramp_interval + 1).min(self.ramp_chunks);
-        self.goalz * chunk as Real / self.ramp_chunks as Real
+        super::compression::ramped_rate(self.goalz, start, iter, self.ramp_interval, self.ramp_chunks)
     }
 
     /// Strains (axial, radial, volumetric) from the start of the phase, compression positive.

@@ -709,23 +709,6 @@ impl PyTriElement {
     }
 }
 
-const FEM_ATTRS: [&str; 14] = [
-    "damping",
-    "tensionOnly",
-    "young",
-    "nu",
-    "thickness",
-    "gravity",
-    "maxVelocitySq",
-    "bending",
-    "rotIncr",
-    "bendThickness",
-    "warnNoForceReset",
-    "mask",
-    "label",
-    "dead",
-];
-
 /// The value of FEMdriver attribute `name`.
 pub(crate) fn get_attr(py: Python<'_>, d: &FemDriver, name: &str) -> PyResult<Option<Py<PyAny>>> {
     use pyo3::IntoPyObjectExt;
@@ -835,7 +818,6 @@ impl PyFemDriver {
     #[new]
     #[pyo3(signature = (**kwargs))]
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<PyClassInitializer<Self>> {
-        let _ = FEM_ATTRS;
         let e = Engine::Fem(Box::default());
         Ok(PyClassInitializer::from(detached(e, kwargs, "FEMdriver", vec![], &[])?).add_subclass(Self))
     }

@@ -78,22 +78,15 @@ impl TriElement {
     pub fn corners(&self, pos: &Vec3) -> [Vec3; 3] {
         self.facet.vertices().map(|v| pos + v)
     }
-    /// Velocity of the material point of the triangle nearest `p` (barycentric mean of the nodes'
-    /// velocities), given the body position `pos`.
-    pub fn point_velocity(&self, pos: &Vec3, p: &Vec3) -> Vec3 {
+    /// Velocity and inertia of the material point of the triangle nearest `p`, given the body
+    /// position `pos`: the barycentric mean Σ λᵢ vᵢ of the nodes' velocities, and 1/Σ λᵢ²/mᵢ
+    /// against a force applied there (a blocked node counts as infinitely heavy; infinite before
+    /// the nodes have masses).
+    pub fn point_motion(&self, pos: &Vec3, p: &Vec3) -> (Vec3, Real) {
         let l = crate::fem::barycentric_clamped(&self.corners(pos), p);
-        self.node_vel[0] * l[0] + self.node_vel[1] * l[1] + self.node_vel[2] * l[2]
-    }
-    /// Inertia of the material point of the triangle nearest `p` against a force applied there,
-    /// 1/Σ λᵢ²/mᵢ (a blocked node counts as infinitely heavy; 0 before the nodes have masses).
-    pub fn point_mass(&self, pos: &Vec3, p: &Vec3) -> Real {
-        let l = crate::fem::barycentric_clamped(&self.corners(pos), p);
+        let v = self.node_vel[0] * l[0] + self.node_vel[1] * l[1] + self.node_vel[2] * l[2];
         let inv: Real = l.iter().zip(&self.node_mass).map(|(li, m)| if *m > 0.0 { li * li / m } else { 0.0 }).sum();
-        if inv > 0.0 {
-            1.0 / inv
-        } else {
-            Real::INFINITY
-        }
+        (v, if inv > 0.0 { 1.0 / inv } else { Real::INFINITY })
     }
     /// Mean of the nodes' velocities (the body's velocity).
     pub fn mean_velocity(&self) -> Vec3 {
