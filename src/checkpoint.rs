@@ -29,11 +29,12 @@ pub const MAGIC: &[u8; 8] = b"SUDODEM\0";
 /// superellipses had already changed the layout of version-3 files without a new number: files of
 /// those builds are refused as version 3 like the older ones); version 5 `Peri3dController` and
 /// the energy `velGradWork`, clumps (`Body::clump`, the `Clump` shape, `Scene::clumps`); version 6 the membranes
-/// (`Scene::fem`, the `TriElement` shape, `FEMdriver`). Older files cannot be read by
+/// (`Scene::fem`, the `TriElement` shape, `FEMdriver`); version 7 the interactions' separation hint
+/// (`Interaction::sep_hint`). Older files cannot be read by
 /// this build (postcard is not self-describing, so a changed layout is a new version).
-pub const FORMAT_VERSION: u32 = 6;
+pub const FORMAT_VERSION: u32 = 7;
 /// Oldest format version this build reads.
-pub const OLDEST_READABLE_VERSION: u32 = 6;
+pub const OLDEST_READABLE_VERSION: u32 = 7;
 const HEADER: usize = 8 + 4 + 1 + 4 + 8;
 
 #[derive(Serialize)]

@@ -2,6 +2,7 @@
 //! energy dissipated (what the engines write and the scene keeps).
 
 use crate::body::Body;
+use crate::interaction::Interactions;
 use crate::math::{Linear, Real};
 use crate::space::Space;
 use serde::{Deserialize, Serialize};
@@ -15,11 +16,14 @@ pub struct Forces<D: Space> {
     /// Permanent force and torque, per body (re-applied by `ForceResetter` every step).
     pub perm: Vec<(D::V, D::A)>,
     any_perm: bool,
-    /// Forces of the real contacts of the last step, in interaction order, as consecutive
-    /// parts (one per fixed chunk of the interaction list, reused from step to step; the
-    /// interaction loop's force assembly reads them in order).
+    /// The interaction loop's buffers, reused from step to step: on several threads, the forces
+    /// of the real contacts as consecutive parts (one per fixed chunk of the interaction list;
+    /// its force assembly reads them in order). Empty after a one-thread step.
     #[serde(skip)]
     pub records: Vec<Vec<ContactForce<D>>>,
+    /// The interaction loop's packed per-body state of the step.
+    #[serde(skip)]
+    pub hot: Vec<crate::engine::HotBody<D>>,
 }
 
 /// Force and torques a contact applies to its two bodies.
@@ -63,7 +67,7 @@ pub struct EnergyTracker {
 
 impl<D: Space> Default for Forces<D> {
     fn default() -> Self {
-        Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![] }
+        Forces { fb: vec![], perm: vec![], any_perm: false, records: vec![], hot: vec![] }
     }
 }
 
@@ -103,9 +107,9 @@ impl<D: Space> Forces<D> {
 
 impl<D: Space> Forces<D> {
     /// Unbalanced force: the mean resultant force on the dynamic bodies of `bodies` (contacts,
-    /// applied forces and gravity `g`) over the mean force of the real contacts of the last
-    /// step. NaN when there is no contact.
-    pub fn unbalanced(&self, bodies: &[Body<D>], g: &D::V) -> Real {
+    /// applied forces and gravity `g`) over the mean force of the real contacts of
+    /// `interactions` (as the last step applied them). NaN when there is no contact.
+    pub fn unbalanced(&self, bodies: &[Body<D>], interactions: &Interactions<D>, g: &D::V) -> Real {
         use crate::shape::ShapeSet;
         let mut sum_f = 0.0;
         let mut nb = 0usize;
@@ -121,8 +125,8 @@ impl<D: Space> Forces<D> {
         }
         let mut sum_c = 0.0;
         let mut nc = 0usize;
-        for r in self.records.iter().flatten() {
-            sum_c += r.force.norm();
+        for c in interactions.list.iter().filter_map(|i| i.contact.as_deref()) {
+            sum_c += c.force_on_2().norm();
             nc += 1;
         }
         if nb == 0 || nc == 0 || sum_c == 0.0 {

@@ -169,6 +169,10 @@ pub struct Interaction<D: Space> {
     /// `cellDist`: in a periodic scene, body 2 is seen through its image at x₂ + H·s
     /// ([`crate::cell::Cell::shift_vector`]); zero otherwise.
     pub cell_dist: crate::cell::CellShift,
+    /// While not touching, the direction an iterative narrow phase last proved the pair apart
+    /// along ([`crate::contact::encode_direction`]; 0: none): the next query starts from it.
+    /// It fills the struct's spare bytes.
+    pub sep_hint: u16,
     /// The contact, while touching.
     pub contact: Option<Box<Contact<D>>>,
 }
@@ -186,7 +190,7 @@ impl<D: Space> Contact<D> {
 impl<D: Space> Interaction<D> {
     /// A potential interaction.
     pub fn new(id1: u32, id2: u32) -> Self {
-        Interaction { id1, id2, cell_dist: [0; 3], contact: None }
+        Interaction { id1, id2, cell_dist: [0; 3], sep_hint: 0, contact: None }
     }
     /// Touching?
     #[inline]

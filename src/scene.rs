@@ -621,7 +621,7 @@ impl<D: Space> Scene<D> {
     /// Unbalanced force: mean resultant force on dynamic bodies (contacts + applied + gravity
     /// `g`) over the mean contact force magnitude. NaN when there is no contact.
     pub fn unbalanced_force(&self, g: &D::V) -> Real {
-        self.forces.unbalanced(&self.bodies, g)
+        self.forces.unbalanced(&self.bodies, &self.interactions, g)
     }
 
     /// Bodies with a shape of finite extent (for statistics).

@@ -596,7 +596,7 @@ fn run_collide(x: &Body, y: &Body, warm: Option<&V3>, warm_kink: bool) -> QRec {
         let px = <Shape3 as NarrowPhase<D3>>::pose(&x.shape, &sx);
         let py = <Shape3 as NarrowPhase<D3>>::pose(&y.shape, &sy);
         let settings = sudodem::contact::NarrowPhaseSettings::default();
-        let q = PairQuery { warm, warm_kink, algo: Algorithm::Hybrid, settings: &settings };
+        let q = PairQuery { warm, warm_kink, hint: 0, algo: Algorithm::Hybrid, settings: &settings };
         <Shape3 as NarrowPhase<D3>>::collide(&x.shape, &sx, &px, &y.shape, &sy, &py, &q)
     }));
     let secs = t0.elapsed().as_secs_f64();

@@ -112,8 +112,9 @@ fn fingerprint(s: &Scene<D3>) -> Vec<u64> {
             }
         }
     }
-    for r in s.forces.records.iter().flatten() {
-        for x in r.force.iter().chain(r.torque1.iter()).chain(r.torque2.iter()) {
+    // (the forces and torques the last step assembled on every body)
+    for (f, t) in &s.forces.fb {
+        for x in f.iter().chain(t.iter()) {
             v.push(x.to_bits());
         }
     }

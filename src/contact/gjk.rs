@@ -266,6 +266,16 @@ pub fn gjk_distance(sa: impl Fn(&Vec3) -> Vec3, sb: impl Fn(&Vec3) -> Vec3, v0: 
         let b = sb(&v);
         let w = a - b;
         if first {
+            // The guess may already separate the sets: every point x of A ⊖ B has v·x ≥ v·w, so
+            // v·w/‖v‖ bounds the distance from below (with the direction of a previous step's
+            // separation, most apart pairs end here after one support point of each shape).
+            let (vv, vw) = (v.norm_squared(), v.dot(&w));
+            if vw > 0.0 && vw * vw > set.separation * set.separation * vv {
+                s.v[0] = Vertex { w, a, b };
+                s.lambda[0] = 1.0;
+                s.n = 1;
+                return out(&s, v, iterations, GjkStatus::Separated, vw / vv.sqrt());
+            }
             // The first support point defines the initial simplex and v.
             s.v[0] = Vertex { w, a, b };
             s.lambda[0] = 1.0;

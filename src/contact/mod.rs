@@ -37,6 +37,39 @@ use crate::shape::{Shape2, Shape3, ShapeGeometry};
 use crate::state::State;
 use support::{Placed, Pose};
 
+/// A unit direction packed into 16 bits (octahedral map, 255 levels per coordinate: within 1°
+/// resolution), 0 meaning none: the separating direction a non-touching pair of support-map
+/// shapes was last proved apart along, kept in the 2 spare bytes of an [`crate::interaction::Interaction`] so that
+/// the next step's query starts from it.
+pub fn encode_direction(n: &Vec3) -> u16 {
+    let s = n.x.abs() + n.y.abs() + n.z.abs();
+    if !(s > 0.0) || !s.is_finite() {
+        return 0;
+    }
+    let (mut u, mut v) = (n.x / s, n.y / s);
+    if n.z < 0.0 {
+        let (au, av) = (u.abs(), v.abs());
+        u = (1.0 - av).copysign(u);
+        v = (1.0 - au).copysign(v);
+    }
+    let q = |x: Real| ((x.clamp(-1.0, 1.0) + 1.0) * 127.0).round() as u16;
+    q(u) * 255 + q(v) + 1
+}
+
+/// The direction of [`encode_direction`] (unit), `None` for 0.
+pub fn decode_direction(code: u16) -> Option<Vec3> {
+    if code == 0 {
+        return None;
+    }
+    let k = code - 1;
+    let (u, v) = ((k / 255) as Real / 127.0 - 1.0, (k % 255) as Real / 127.0 - 1.0);
+    let z = 1.0 - u.abs() - v.abs();
+    let (x, y) = if z < 0.0 { ((1.0 - v.abs()).copysign(u), (1.0 - u.abs()).copysign(v)) } else { (u, v) };
+    let d = Vec3::new(x, y, z);
+    let l = d.norm();
+    (l > 0.0).then(|| d / l)
+}
+
 /// Result of a narrow-phase query on a touching pair.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Touch<D: Dim> {
@@ -70,6 +103,9 @@ pub struct QueryStats {
     /// Whether the normal was accepted at a kink minimum of the overlap (see
     /// [`pcn::Outcome::Kink`]); the next step's warm start checks it first.
     pub kink: bool,
+    /// For a pair found apart: the direction (A to B) that proved it, packed by
+    /// [`encode_direction`] (0: none), for the next query's start ([`PairQuery::hint`]).
+    pub separation_hint: u16,
 }
 
 /// What a query knows besides the two shapes.
@@ -79,6 +115,10 @@ pub struct PairQuery<'a, D: Dim> {
     pub warm: Option<&'a D::V>,
     /// The previous normal was a kink minimum ([`QueryStats::kink`]).
     pub warm_kink: bool,
+    /// Without `warm`: the direction the pair was last proved apart along
+    /// ([`QueryStats::separation_hint`]; 0: none), where the search starts instead of the line
+    /// of centres.
+    pub hint: u16,
     /// Algorithm for the iterative pairs.
     pub algo: Algorithm,
     /// Tolerances of the iterative pairs.
@@ -176,9 +216,9 @@ impl NarrowPhase<D3> for Shape3 {
                 match (Placed::with_pose(a, &sa.pos, pose_a), Placed::with_pose(b, &sb.pos, pose_b)) {
                     (Some(pa), Some(pb)) => {
                         let (t, s) = if algo == PairAlgorithm::SweptKernels {
-                            sphero::sphero_pair(&pa, &pb, q.warm, &q.settings.swept)
+                            sphero::sphero_pair(&pa, &pb, q.warm, q.hint, &q.settings.swept)
                         } else {
-                            smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.algo, q.settings)
+                            smooth::smooth_pair(&pa, &pb, q.warm, q.warm_kink, q.hint, q.algo, q.settings)
                         };
                         (t, Some(s))
                     }
@@ -320,7 +360,7 @@ pub fn query_with(
             a,
             &sa,
             &pa,
-            &PairQuery { warm: w.as_ref(), warm_kink: false, algo, settings },
+            &PairQuery { warm: w.as_ref(), warm_kink: false, hint: 0, algo, settings },
         );
         let t = t.map(|t| Touch {
             normal: -t.normal,
@@ -332,6 +372,43 @@ pub fn query_with(
         return (t, s.unwrap_or_default());
     }
     let (pa, pb) = (Shape3::pose(a, &sa), Shape3::pose(b, &sb));
-    let (t, s) = Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, warm_kink: false, algo, settings });
+    let (t, s) =
+        Shape3::collide(a, &sa, &pa, b, &sb, &pb, &PairQuery { warm, warm_kink: false, hint: 0, algo, settings });
     (t, s.unwrap_or_default())
+}
+
+#[cfg(test)]
+mod direction_tests {
+    use super::{decode_direction, encode_direction};
+    use crate::math::Vec3;
+
+    #[test]
+    fn packed_directions_come_back_within_a_degree() {
+        assert_eq!(decode_direction(0), None);
+        assert_eq!(encode_direction(&Vec3::zeros()), 0);
+        assert_eq!(encode_direction(&Vec3::new(f64::NAN, 0.0, 1.0)), 0);
+        let mut worst: f64 = 0.0;
+        // axes, diagonals and a spiral over the whole sphere (both hemispheres)
+        let mut dirs: Vec<Vec3> = (0..3)
+            .flat_map(|k| [1.0, -1.0].map(|s| Vec3::ith(k, s)))
+            .chain([Vec3::new(1.0, 1.0, 1.0), Vec3::new(-1.0, 1.0, -1.0), Vec3::new(1.0, -1.0, -1.0)])
+            .collect();
+        let n = 20_000;
+        for k in 0..n {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+            let r = (1.0 - z * z).sqrt();
+            let phi = k as f64 * 2.399_963_229_728_653;
+            dirs.push(Vec3::new(r * phi.cos(), r * phi.sin(), z));
+        }
+        for d in dirs {
+            let d = d.normalize();
+            let code = encode_direction(&d);
+            assert_ne!(code, 0);
+            let e = decode_direction(code).unwrap();
+            assert!((e.norm() - 1.0).abs() < 1e-12);
+            worst = worst.max(d.dot(&e).clamp(-1.0, 1.0).acos());
+        }
+        assert!(worst < 1.0_f64.to_radians(), "worst angle {worst} rad");
+        assert!(worst > 0.05_f64.to_radians(), "worst angle {worst} rad: the packing cannot be that fine");
+    }
 }

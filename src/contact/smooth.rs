@@ -16,22 +16,42 @@ pub fn smooth_pair(
     b: &Placed,
     warm: Option<&Vec3>,
     warm_kink: bool,
+    hint: u16,
     algo: Algorithm,
     settings: &super::NarrowPhaseSettings,
 ) -> (Option<Touch<D3>>, QueryStats) {
     let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
+    // A pair proved apart at the last step along `hint`: try that direction first (Eq. 21); if it
+    // no longer separates, the search starts as without it (the hint changes the work, never
+    // the answer).
+    let mut hint_calls = 0;
+    if !is_warm {
+        match a.hint_separates(b, hint, 0.0, false) {
+            Some(true) => {
+                let stats =
+                    QueryStats { support_calls: 2, converged: true, separation_hint: hint, ..Default::default() };
+                return (None, stats);
+            }
+            Some(false) => hint_calls = 2,
+            None => {}
+        }
+    }
     let c0 = a.start_normal(b, warm);
     let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink, settings);
-    let stats = QueryStats {
+    let mut stats = QueryStats {
         iterations: out.iterations,
-        support_calls: out.support_calls,
+        support_calls: out.support_calls + hint_calls,
         used_gjk,
         used_epa: false,
         converged: out.outcome != Outcome::Slow,
         kink: out.outcome == Outcome::Kink,
+        separation_hint: 0,
     };
     let depth = out.depth();
     if out.outcome == Outcome::Separated || !(depth > 0.0) || !out.c.is_finite() || !depth.is_finite() {
+        if out.outcome == Outcome::Separated {
+            stats.separation_hint = super::encode_direction(&out.c);
+        }
         return (None, stats);
     }
     let touch = Touch {

@@ -39,10 +39,32 @@ pub fn sphero_pair(
     a: &Placed,
     b: &Placed,
     warm: Option<&Vec3>,
+    hint: u16,
     set: &SweptSettings,
 ) -> (Option<Touch<D3>>, QueryStats) {
-    let c0 = a.start_normal(b, warm);
     let (ma, mb) = (a.margin, b.margin);
+    // A pair proved apart at the last step along `hint`: try that direction first; if it no
+    // longer separates the swept shapes, the search starts as without it.
+    let mut hint_calls = 0;
+    if !matches!(warm, Some(n) if n.norm_squared() > 0.5) {
+        match a.hint_separates(b, hint, ma + mb, true) {
+            Some(true) => {
+                let stats = QueryStats {
+                    iterations: 0,
+                    support_calls: 2,
+                    used_gjk: true,
+                    used_epa: false,
+                    converged: true,
+                    kink: false,
+                    separation_hint: hint,
+                };
+                return (None, stats);
+            }
+            Some(false) => hint_calls = 2,
+            None => {}
+        }
+    }
+    let c0 = a.start_normal(b, warm);
     let scale = a.bound + b.bound;
     let gs = GjkSettings {
         rel_tol: set.gjk_rel_tol,
@@ -55,11 +77,17 @@ pub fn sphero_pair(
     let g = gjk_distance(sa, sb, &-c0, &gs);
     let mut stats = QueryStats {
         iterations: g.iterations,
-        support_calls: 2 * g.iterations,
+        support_calls: 2 * g.iterations + hint_calls,
         used_gjk: true,
         used_epa: false,
         converged: g.status != GjkStatus::MaxIterations,
         kink: false,
+        separation_hint: 0,
+    };
+    // (apart: the direction from A to B along which the kernels were found apart)
+    let apart = |mut stats: QueryStats| {
+        stats.separation_hint = super::encode_direction(&-g.v);
+        (None, stats)
     };
     let touch = |c: Vec3, point1: Vec3, point2: Vec3| -> Option<Touch<D3>> {
         let depth = (point1 - point2).dot(&c);
@@ -78,10 +106,10 @@ pub fn sphero_pair(
         })
     };
     match g.status {
-        GjkStatus::Separated => (None, stats),
+        GjkStatus::Separated => apart(stats),
         GjkStatus::Converged | GjkStatus::MaxIterations if g.distance > gs.abs_tol => {
             if g.distance >= ma + mb {
-                return (None, stats);
+                return apart(stats);
             }
             let c = -g.v / g.v.norm();
             let (mut p1, mut p2) = (g.pa + c * ma, g.pb - c * mb);

@@ -91,6 +91,24 @@ impl<'a> Placed<'a> {
         }
     }
 
+    /// Does the packed direction `hint` ([`super::encode_direction`], from this shape to `other`)
+    /// still separate the two? `Some(true)` when it proves them apart by more than `gap` (the
+    /// kernels' margins, or 0): `h·(S_other(−h) − S_self(h)) > gap`; `Some(false)` when it does not
+    /// (two support calls spent); `None` without a usable hint (0, or pointing away from `other`'s
+    /// centre, which no separating direction of convex shapes does). `kernels`: test the kernels.
+    pub fn hint_separates(&self, other: &Placed, hint: u16, gap: Real, kernels: bool) -> Option<bool> {
+        let h = super::decode_direction(hint)?;
+        if h.dot(&(other.centre - self.centre)) <= 0.0 {
+            return None;
+        }
+        let (sa, sb) = if kernels {
+            (self.kernel_support(&h), other.kernel_support(&-h))
+        } else {
+            (self.support(&h), other.support(&-h))
+        };
+        Some((sb - sa).dot(&h) > gap)
+    }
+
     /// World support point of the kernel along `n` (the shape without its [`Placed::margin`]).
     #[inline]
     pub fn kernel_support(&self, n: &Vec3) -> Vec3 {

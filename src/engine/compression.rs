@@ -422,7 +422,7 @@ impl CompressionEngine {
         let echo = self.echo_interval > 0 && iter % self.echo_interval == 0;
         let target_reached = shear && self.strains().0[2] >= self.target_strain;
         if check || record || echo || target_reached {
-            self.unbalanced_force = ctx.forces.unbalanced(ctx.bodies, &ctx.gravity);
+            self.unbalanced_force = ctx.forces.unbalanced(ctx.bodies, ctx.interactions, &ctx.gravity);
         }
         let mut consolidated = false;
         if check {

@@ -461,7 +461,7 @@ impl FlexCompressionEngine {
         let echo = self.echo_interval > 0 && iter % self.echo_interval == 0;
         let target_reached = shear && self.strains()[0] >= self.target_strain;
         if check || record || echo || target_reached {
-            self.unbalanced_force = ctx.forces.unbalanced(ctx.bodies, &ctx.gravity);
+            self.unbalanced_force = ctx.forces.unbalanced(ctx.bodies, ctx.interactions, &ctx.gravity);
         }
         let mut consolidated = false;
         if check {

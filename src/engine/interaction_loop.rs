@@ -13,7 +13,7 @@ use crate::law::{hertz, linear, GeomFunctor, LawFunctor, PhysFunctor};
 use crate::material::{Material, MaterialKind};
 use crate::math::{Linear, Real};
 use crate::parallel;
-use crate::shape::{ShapeGeometry, ShapeKind};
+use crate::shape::{ContactClass, ShapeGeometry, ShapeKind};
 use crate::space::Space;
 use serde::{Deserialize, Serialize};
 
@@ -30,11 +30,6 @@ pub struct InteractionLoop {
     pub settings: NarrowPhaseSettings,
     #[serde(skip)]
     checked_version: Option<u64>,
-    /// Per body: centre and bounding radius (infinite for unbounded shapes), refreshed every
-    /// step into one compact array so that most potential pairs are rejected without touching
-    /// the bodies.
-    #[serde(skip)]
-    spheres: Vec<[Real; 4]>,
     /// Per body: the narrow phase's placement data (support-map shapes only), once per step.
     #[serde(skip)]
     poses: Vec<Pose>,
@@ -57,7 +52,6 @@ impl InteractionLoop {
             law_functors: law,
             settings: NarrowPhaseSettings::default(),
             checked_version: None,
-            spheres: vec![],
             poses: vec![],
             algos: Default::default(),
             stats: StatsSink::default(),
@@ -251,15 +245,9 @@ impl InteractionLoop {
         let materials = &scene.materials;
         let (linear_law, hertz_law) = self.laws();
         let rolling = [linear_law.is_some_and(|l| l.rolling()), hertz_law.is_some_and(|l| l.rolling())];
-        let mut spheres = std::mem::take(&mut self.spheres);
-        spheres.resize(bodies.len(), [0.0; 4]);
-        parallel::for_each_mut(&mut spheres, 4096, |k, s| {
-            let b = &bodies[k];
-            for (d, x) in s.iter_mut().enumerate().take(D::N) {
-                *x = b.state.pos.get(d);
-            }
-            s[3] = b.shape.bounding_radius().unwrap_or(Real::INFINITY);
-        });
+        let mut hot = std::mem::take(&mut scene.forces.hot);
+        hot.resize(bodies.len(), HotBody::default());
+        parallel::for_each_mut(&mut hot, 4096, |k, h| *h = HotBody::of(&bodies[k], bodies));
         let mut poses = std::mem::take(&mut self.poses);
         let any_pose = bodies.iter().any(|b| <D::Shape as NarrowPhase<D>>::needs_pose(&b.shape));
         if any_pose {
@@ -275,18 +263,18 @@ impl InteractionLoop {
             c.h_at_forces = c.h;
         }
         let this = &*self;
-        let sph = &spheres;
+        let hot_ref = &hot;
         let pos_ref = &poses;
         let cell = scene.cell.as_deref();
         let step = |i: &mut Interaction<D>| -> Option<ContactForce<D>> {
-            let (a, b) = (&sph[i.id1 as usize], &sph[i.id2 as usize]);
-            let rs = a[3] + b[3];
+            let (a, b) = (&hot_ref[i.id1 as usize], &hot_ref[i.id2 as usize]);
+            let rs = a.bound + b.bound;
             if rs.is_finite() {
                 let sh = match cell {
                     Some(c) if i.cell_dist != [0; 3] => c.shift_vector(&i.cell_dist),
                     _ => crate::math::Vec3::zeros(),
                 };
-                let d2 = (0..D::N).map(|d| (a[d] - b[d] - sh[d]) * (a[d] - b[d] - sh[d])).sum::<Real>();
+                let d2 = (0..D::N).map(|d| (a.pos[d] - b.pos[d] - sh[d]).powi(2)).sum::<Real>();
                 if d2 >= rs * rs {
                     if i.contact.is_some() {
                         i.contact = None;
@@ -294,20 +282,33 @@ impl InteractionLoop {
                     return None;
                 }
             }
-            update_interaction(this, i, bodies, pos_ref, materials, dt, iter, rolling, cell)
+            update_interaction(this, i, bodies, hot_ref, pos_ref, materials, dt, iter, rolling, cell)
         };
-        // The forces of the real contacts, in interaction order (rayon's collect keeps it), then
-        // the force assembly over them: every body receives its contributions in interaction
-        // order whatever the number of threads (bit-identical results).
+        // The forces of the real contacts, added to the bodies in interaction order whatever the
+        // number of threads (bit-identical results): one thread adds each as it is computed;
+        // several fill the records of fixed chunks of the list in parallel, added in order after.
         let records = &mut scene.forces.records;
+        let fb = &mut scene.forces.fb;
         let list = &mut scene.interactions.list;
+        let mut fric = 0.0;
+        let mut add = |r: &ContactForce<D>| {
+            let (a, b) = (r.id1 as usize, r.id2 as usize);
+            fb[a].0 -= r.force;
+            fb[a].1 += r.torque1;
+            fb[b].0 += r.force;
+            fb[b].1 += r.torque2;
+            fric += r.friction_dissipation;
+        };
         // Chunk size of the parallel loop: iterative narrow phases (support-map shapes) cost
         // ~100× a sphere pair, so they are split finer for balance.
         let (min_len, par_min) = if any_pose { (256, 256) } else { (1024, PAR_MIN) };
         if list.len() < par_min || rayon::current_num_threads() == 1 {
-            records.resize_with(1, Vec::new);
-            records[0].clear();
-            records[0].extend(list.iter_mut().filter_map(step));
+            records.clear();
+            for i in list.iter_mut() {
+                if let Some(r) = step(i) {
+                    add(&r);
+                }
+            }
         } else {
             // Fixed chunks of the list, each filling its own record buffer (kept from step to step:
             // a warm step allocates nothing); the chunks do not depend on the number of threads.
@@ -317,23 +318,70 @@ impl InteractionLoop {
                 out.clear();
                 out.extend(chunk.iter_mut().filter_map(step));
             });
+            records.iter().flatten().for_each(&mut add);
         }
-        self.spheres = spheres;
         self.poses = poses;
-        let fb = &mut scene.forces.fb;
-        let mut fric = 0.0;
-        for r in records.iter().flatten() {
-            let (a, b) = (r.id1 as usize, r.id2 as usize);
-            fb[a].0 -= r.force;
-            fb[a].1 += r.torque1;
-            fb[b].0 += r.force;
-            fb[b].1 += r.torque2;
-            fric += r.friction_dissipation;
-        }
+        scene.forces.hot = hot;
         if scene.energy.enabled {
             scene.energy.friction += fric;
         }
         Ok(())
+    }
+}
+
+/// What the per-pair sweep reads of a body, packed into one array refreshed every step (a cache
+/// line and a half per body instead of the scattered fields of [`Body`]): most potential pairs
+/// are rejected, and sphere pairs solved, without touching the bodies.
+#[derive(Clone, Copy, Debug)]
+pub struct HotBody<D: Space> {
+    /// Mass centre.
+    pub pos: D::V,
+    /// Bounding radius about `pos` (a ball's radius; infinite for unbounded shapes).
+    pub bound: Real,
+    /// Velocity.
+    pub vel: D::V,
+    /// Mass that moves with the body (its clump's, for a clump member).
+    pub mass: Real,
+    /// Angular velocity.
+    pub ang_vel: D::A,
+    /// Integrated by the Newton integrator (its clump's flag, for a clump member).
+    pub dynamic: bool,
+    /// A ball (sphere, disk): its contacts with other balls are solved from `pos` and `bound`.
+    pub ball: bool,
+    /// A deforming body (membrane triangle): its material points move on their own.
+    pub deforms: bool,
+}
+
+impl<D: Space> Default for HotBody<D> {
+    fn default() -> Self {
+        HotBody {
+            pos: D::V::zero(),
+            bound: Real::INFINITY,
+            vel: D::V::zero(),
+            mass: 0.0,
+            ang_vel: D::A::zero(),
+            dynamic: false,
+            ball: false,
+            deforms: false,
+        }
+    }
+}
+
+impl<D: Space> HotBody<D> {
+    /// The packed state of body `b` of `bodies`.
+    #[inline]
+    fn of(b: &Body<D>, bodies: &[Body<D>]) -> Self {
+        let owner = b.clump.map_or(b, |c| &bodies[c as usize]);
+        HotBody {
+            pos: b.state.pos,
+            bound: b.shape.bounding_radius().unwrap_or(Real::INFINITY),
+            vel: b.state.vel,
+            mass: owner.state.mass,
+            ang_vel: b.state.ang_vel,
+            dynamic: owner.dynamic,
+            ball: b.shape.contact_class() == ContactClass::Ball,
+            deforms: b.shape.kind().deforms_rank(),
+        }
     }
 }
 
@@ -344,6 +392,7 @@ fn update_interaction<D: Space>(
     lp: &InteractionLoop,
     i: &mut Interaction<D>,
     bodies: &[Body<D>],
+    hot: &[HotBody<D>],
     poses: &[Pose],
     materials: &[Material],
     dt: Real,
@@ -351,20 +400,14 @@ fn update_interaction<D: Space>(
     rolling: [bool; 2],
     cell: Option<&crate::cell::Cell>,
 ) -> Option<ContactForce<D>> {
-    let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
-    let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
-    let q = PairQuery {
-        warm: i.contact.as_ref().map(|c| &c.geom.normal),
-        warm_kink: i.contact.as_ref().is_some_and(|c| c.geom.kink),
-        algo: lp.algos[k1.index()][k2.index()],
-        settings: &lp.settings,
-    };
+    let (h1, h2) = (&hot[i.id1 as usize], &hot[i.id2 as usize]);
     let def = Pose::default();
     let pose = |k: u32| -> &Pose { poses.get(k as usize).unwrap_or(&def) };
     // A pair across the periodic boundary sees body 2's image: shifted by H·s, moving with the
     // cell (L·H·s added to its velocity).
     let image = match cell {
         Some(c) if i.cell_dist != [0; 3] => {
+            let b2 = &bodies[i.id2 as usize];
             let mut s2 = b2.state.clone();
             s2.pos += from3::<D::V>(&c.shift_vector(&i.cell_dist));
             s2.vel += from3::<D::V>(&c.shift_velocity(&i.cell_dist));
@@ -377,28 +420,49 @@ fn update_interaction<D: Space>(
         }
         _ => None,
     };
-    let (state2, pose2) = match &image {
-        Some((s2, p2)) => (s2, p2),
-        None => (&b2.state, pose(i.id2)),
+    let (pos2, vel2) = match &image {
+        Some((s2, _)) => (s2.pos, s2.vel),
+        None => (h2.pos, h2.vel),
     };
-    let (t, st) =
-        <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, pose(i.id1), &b2.shape, state2, pose2, &q);
+    let state2 = || match &image {
+        Some((s2, _)) => s2,
+        None => &bodies[i.id2 as usize].state,
+    };
+    let pose2 = || match &image {
+        Some((_, p2)) => p2,
+        None => pose(i.id2),
+    };
+    let (t, st) = if h1.ball && h2.ball {
+        // (two balls: analytic, from the packed state alone)
+        (crate::contact::sphere_sphere::<D>(h1.bound, &h1.pos, h2.bound, &pos2), None)
+    } else {
+        let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
+        let (k1, k2) = (b1.shape.kind(), b2.shape.kind());
+        let q = PairQuery {
+            warm: i.contact.as_ref().map(|c| &c.geom.normal),
+            warm_kink: i.contact.as_ref().is_some_and(|c| c.geom.kink),
+            hint: i.sep_hint,
+            algo: lp.algos[k1.index()][k2.index()],
+            settings: &lp.settings,
+        };
+        <D::Shape as NarrowPhase<D>>::collide(&b1.shape, &b1.state, pose(i.id1), &b2.shape, state2(), pose2(), &q)
+    };
     if let Some(st) = st {
         lp.stats.record(&st, t.is_some());
     }
+    i.sep_hint = st.map_or(0, |s| s.separation_hint);
     let Some(t) = t else {
         i.contact = None;
         return None;
     };
-    let (s1, s2) = (&b1.state, state2);
     let c = t.contact_point;
     // (a membrane triangle: the velocity and inertia of its material point under the contact)
-    let deforming = if k1.deforms_rank() { D::deforming_point(b1, &c) } else { None };
+    let deforming = if h1.deforms { D::deforming_point(&bodies[i.id1 as usize], &c) } else { None };
     let v1 = match deforming {
         Some((v, _)) => v,
-        None => s1.vel + D::ang_cross(&s1.ang_vel, &(c - s1.pos)),
+        None => h1.vel + D::ang_cross(&h1.ang_vel, &(c - h1.pos)),
     };
-    let v2 = s2.vel + D::ang_cross(&s2.ang_vel, &(c - s2.pos));
+    let v2 = vel2 + D::ang_cross(&h2.ang_vel, &(c - pos2));
     let rel = v2 - v1;
     let n = t.normal;
     let vt = rel - n * rel.dot(&n);
@@ -413,18 +477,19 @@ fn update_interaction<D: Space>(
     let kin = ContactKinematics {
         rel_vel: rel,
         prev_normal,
-        twist_angle: 0.5 * dt * D::spin_about(&n, &(s1.ang_vel + s2.ang_vel)),
-        rel_rot: (s2.ang_vel - s1.ang_vel) * dt,
+        twist_angle: 0.5 * dt * D::spin_about(&n, &(h1.ang_vel + h2.ang_vel)),
+        rel_rot: (h2.ang_vel - h1.ang_vel) * dt,
     };
     let curvatures = || {
+        let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
         <D::Shape as NarrowPhase<D>>::relative_curvatures(
             &b1.shape,
             &b1.state,
             pose(i.id1),
             &t.point1,
             &b2.shape,
-            state2,
-            pose2,
+            state2(),
+            pose2(),
             &t.point2,
             &t.normal,
         )
@@ -439,6 +504,7 @@ fn update_interaction<D: Space>(
             c
         }
         None => {
+            let (b1, b2) = (&bodies[i.id1 as usize], &bodies[i.id2 as usize]);
             let (m1, m2) = (&materials[b1.material], &materials[b2.material]);
             let pf = lp.phys_for(m1.kind(), m2.kind())?;
             let (curv, varying) = if pf.is_hertz() {
@@ -447,27 +513,25 @@ fn update_interaction<D: Space>(
                 ((0.0, 0.0), false)
             };
             i.contact.insert(Box::new(Contact {
-                phys: pf.make::<D>(m1, m2, t.radii, k1.is_boundary(), curv, varying),
+                phys: pf.make::<D>(m1, m2, t.radii, b1.shape.kind().is_boundary(), curv, varying),
                 geom,
                 iter_made_real: iter,
             }))
         }
     };
     // (a clump member moves with its clump's mass: the damping ratio refers to it)
-    let mass_of = |b: &Body<D>| b.clump.map_or(b.state.mass, |c| bodies[c as usize].state.mass);
-    let dyn_of = |b: &Body<D>| b.clump.map_or(b.dynamic, |c| bodies[c as usize].dynamic);
-    let (ma, mb) = (deforming.map_or_else(|| mass_of(b1), |d| d.1), mass_of(b2));
-    let dyn1 = if deforming.is_some() { ma.is_finite() && ma > 0.0 } else { dyn_of(b1) };
-    let m_eff = match (dyn1, dyn_of(b2)) {
+    let (ma, mb) = (deforming.map_or(h1.mass, |d| d.1), h2.mass);
+    let dyn1 = if deforming.is_some() { ma.is_finite() && ma > 0.0 } else { h1.dynamic };
+    let m_eff = match (dyn1, h2.dynamic) {
         (true, true) => ma * mb / (ma + mb),
         (true, false) => ma,
         (false, true) => mb,
         _ => 0.0,
     };
     let out = if contact.phys.hertz.is_some() {
-        hertz::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling[1])
+        hertz::apply(&contact.geom, &kin, &mut contact.phys, &h1.pos, &pos2, m_eff, rolling[1])
     } else {
-        linear::apply(&contact.geom, &kin, &mut contact.phys, &s1.pos, &s2.pos, m_eff, rolling[0])
+        linear::apply(&contact.geom, &kin, &mut contact.phys, &h1.pos, &pos2, m_eff, rolling[0])
     };
     Some(ContactForce {
         id1: i.id1,

@@ -16,7 +16,7 @@ pub use compression::{CompressionEngine, CONSOLIDATED_FILE, RECORD_HEADER, WALL_
 pub use custom::CustomEngine;
 pub use fem_driver::{element_ids, place_elements, FemDriver};
 pub use flex_compression::{FlexCompressionEngine, FLEX_RECORD_HEADER};
-pub use interaction_loop::InteractionLoop;
+pub use interaction_loop::{HotBody, InteractionLoop};
 pub use kinematic::{KinematicEngine, Motion};
 pub use newton::NewtonIntegrator;
 pub use peri3d::Peri3dController;

@@ -253,7 +253,7 @@ impl PeriTriaxController {
             self.strain[k] = cell.trsf[(k, k)].ln();
         }
         if self.steps % self.glob_update.max(1) == 0 || self.curr_unbalanced.is_nan() {
-            self.curr_unbalanced = ctx.forces.unbalanced(ctx.bodies, &ctx.gravity);
+            self.curr_unbalanced = ctx.forces.unbalanced(ctx.bodies, ctx.interactions, &ctx.gravity);
             for k in 0..n {
                 self.stiff[k] = k_aff[k] * volume;
             }
