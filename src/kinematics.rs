@@ -28,7 +28,6 @@ pub trait Kinematics: Dim {
 }
 
 impl Kinematics for D3 {
-    #[inline]
     fn integrate_rotation(q: &Quat, w: &Vec3, dt: Real) -> Quat {
         let rv = w * dt;
         let th2 = rv.norm_squared();
@@ -38,10 +37,9 @@ impl Kinematics for D3 {
         if th2 < 1e-6 {
             // exp of the rotation vector by its Taylor series (exact to round-off for |θ| < 1e-3):
             // (cos θ/2, sin(θ/2)/θ · θ-vector).
-            // (multiplications by the reciprocal constants: no division in the per-body update)
             let x2 = 0.25 * th2;
-            let c = 1.0 - x2 * 0.5 + x2 * x2 * (1.0 / 24.0);
-            let s = 0.5 * (1.0 - x2 * (1.0 / 6.0) + x2 * x2 * (1.0 / 120.0));
+            let c = 1.0 - x2 / 2.0 + x2 * x2 / 24.0;
+            let s = 0.5 * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
             let dq = nalgebra::Quaternion::new(c, s * rv.x, s * rv.y, s * rv.z);
             // dq is unit to O(θ⁶): renormalise only when round-off has accumulated.
             let p = dq * q.into_inner();
@@ -53,7 +51,6 @@ impl Kinematics for D3 {
         }
         Quat::from_scaled_axis(rv) * q
     }
-    #[inline]
     fn rotate_tangential(t: &Vec3, n_old: &Vec3, n: &Vec3, twist_angle: Real) -> Vec3 {
         // Rotation taking n_old onto n (exact, Rodrigues), then the twist about n by its
         // Taylor series to O(θ⁴) (θ = mean spin·dt is tiny), then the projection onto the tangent
@@ -61,7 +58,7 @@ impl Kinematics for D3 {
         let mut r = rotate_between(t, n_old, n);
         if twist_angle != 0.0 {
             let th2 = twist_angle * twist_angle;
-            r = r * (1.0 - 0.5 * th2) + n.cross(&r) * (twist_angle * (1.0 - th2 * (1.0 / 6.0)));
+            r = r * (1.0 - 0.5 * th2) + n.cross(&r) * (twist_angle * (1.0 - th2 / 6.0));
         }
         r - n * n.dot(&r)
     }

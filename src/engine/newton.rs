@@ -114,12 +114,11 @@ impl NewtonIntegrator {
             }
             let (f, mut t) = forces[b];
             let damp = alpha > 0.0 && st.is_damped;
-            let inv_mass = 1.0 / st.mass;
             for k in 0..D::N {
                 if st.blocked_trans(k) {
                     continue;
                 }
-                let mut a = f.get(k) * inv_mass + g.get(k);
+                let mut a = f.get(k) / st.mass + g.get(k);
                 if damp {
                     a -= alpha * a * sign0(a * st.vel.get(k));
                 }
@@ -198,7 +197,7 @@ impl NewtonIntegrator {
                     if st.blocked_trans(k) {
                         continue;
                     }
-                    let a = f.get(k) * (1.0 / st.mass) + g.get(k);
+                    let a = f.get(k) / st.mass + g.get(k);
                     let d = alpha * a * sign0(a * v0.get(k));
                     // The work of the damping force at the mean (fluctuating) velocity of the
                     // step (what the change of the kinetic energy between half steps sees).
