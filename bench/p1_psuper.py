@@ -75,5 +75,6 @@ res = {
     "narrow_calls_per_step": stats["calls"] / steps, "mean_iterations": stats["meanIterations"],
     "p99_iterations": stats["p99Iterations"], "gjk_fraction": stats["gjkFraction"],
     "not_converged": stats["notConverged"], "support_calls_per_query": stats["supportCalls"] / max(stats["calls"], 1),
+    "touching_queries_per_step": stats["touching"] / steps,
 }
 print("RESULT " + json.dumps(res))
