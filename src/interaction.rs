@@ -144,8 +144,8 @@ impl<D: Space> ContactPhys<D> {
     }
 }
 
-/// A touching contact: geometry and physics (the forces it applied in the last step are in
-/// the scene's `forces.records`).
+/// A touching contact: geometry and physics (the force it applied in the last step is
+/// [`Contact::force_on_2`]; the torques are in its bodies' sums, `forces.fb`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Contact<D: Space> {

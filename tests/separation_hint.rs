@@ -25,17 +25,13 @@ fn random_rotation(rng: &mut Pcg64) -> Quat {
     Quat::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..std::f64::consts::PI))
 }
 
-fn collide(
-    a: &Shape3,
-    sa: &State<D3>,
-    b: &Shape3,
-    sb: &State<D3>,
-    hint: u16,
-) -> (Option<sudodem::contact::Touch<D3>>, u32, u16) {
+type Answer = (Option<sudodem::contact::Touch<D3>>, u32, u16);
+
+fn collide(a: &Shape3, sa: &State<D3>, b: &Shape3, sb: &State<D3>, hint: u16, algo: Algorithm) -> Answer {
     let settings = NarrowPhaseSettings::default();
     let pa = <Shape3 as NarrowPhase<D3>>::pose(a, sa);
     let pb = <Shape3 as NarrowPhase<D3>>::pose(b, sb);
-    let q = PairQuery { warm: None, warm_kink: false, hint, algo: Algorithm::Hybrid, settings: &settings };
+    let q = PairQuery { warm: None, warm_kink: false, hint, algo, settings: &settings };
     let (t, st) = <Shape3 as NarrowPhase<D3>>::collide(a, sa, &pa, b, sb, &pb, &q);
     let st = st.expect("an iterative pair");
     (t, st.support_calls, st.separation_hint)
@@ -64,8 +60,11 @@ fn shapes(rng: &mut Pcg64, poly: bool) -> Shape3 {
 
 /// Pairs at centre distances from deep overlap to just apart; for each, the cold query, then
 /// hinted queries with the hint the cold query produced, a random hint and the reversed one.
-fn check(poly: bool) {
+fn check(poly: bool, algo: Algorithm) {
     let mut rng = Pcg64::seed_from_u64(if poly { 11 } else { 7 });
+    // (plain PCN, and GJK on eroded shapes, may report a stalled search on a pair that is in fact
+    // apart as touching; a hint that proves it apart is then right where the cold query is not)
+    let mut cold_wrong = 0;
     let (mut touching, mut apart, mut cold_calls, mut warm_calls) = (0, 0, 0u64, 0u64);
     let mut compared = 0;
     for _ in 0..1500 {
@@ -78,14 +77,14 @@ fn check(poly: bool) {
         let (mut lo, mut hi) = (0.0, 0.06);
         for _ in 0..40 {
             let mid = 0.5 * (lo + hi);
-            if collide(&a, &sa, &b, &at(mid), 0).0.is_some() {
+            if collide(&a, &sa, &b, &at(mid), 0, algo).0.is_some() {
                 lo = mid;
             } else {
                 hi = mid;
             }
         }
         let sb = at(lo + rng.random_range(-0.8e-3..0.8e-3));
-        let (cold, calls, hint) = collide(&a, &sa, &b, &sb, 0);
+        let (cold, calls, hint) = collide(&a, &sa, &b, &sb, 0, algo);
         match &cold {
             Some(_) => touching += 1,
             None => {
@@ -99,7 +98,7 @@ fn check(poly: bool) {
             if h == 0 {
                 continue;
             }
-            let (warm, wcalls, _) = collide(&a, &sa, &b, &sb, h);
+            let (warm, wcalls, _) = collide(&a, &sa, &b, &sb, h, algo);
             match (&cold, &warm) {
                 (None, None) => {}
                 (Some(c), Some(w)) => {
@@ -107,7 +106,9 @@ fn check(poly: bool) {
                     assert_eq!(c, w, "hint {h}");
                     compared += 1;
                 }
-                _ => panic!("cold {cold:?} but hinted {warm:?} (hint {h})"),
+                // (proved apart by the hint's two support points alone)
+                (Some(_), None) if algo != Algorithm::Hybrid && wcalls == 2 => cold_wrong += 1,
+                _ => panic!("cold {cold:?} but hinted {warm:?} (hint {h}, {algo:?})"),
             }
             if h == hint && cold.is_none() {
                 cold_calls += calls as u64;
@@ -117,9 +118,10 @@ fn check(poly: bool) {
     }
     assert!(touching > 200 && apart > 200, "touching {touching}, apart {apart}");
     assert!(compared > 200, "{compared} touching pairs queried with a hint");
+    assert!(cold_wrong * 50 <= compared, "{cold_wrong} cold contacts proved apart by a hint ({algo:?})");
     let (c, w) = (cold_calls as f64 / apart as f64, warm_calls as f64 / apart as f64);
     eprintln!(
-        "{}: {touching} touching, {apart} apart; support calls per apart pair cold {c:.2}, hinted {w:.2}",
+        "{} ({algo:?}): {touching} touching, {apart} apart; support calls per apart pair cold {c:.2}, hinted {w:.2}; {cold_wrong} cold contacts proved apart by a hint",
         if poly { "polyhedra" } else { "poly-superellipsoids" }
     );
     assert!(w <= 4.0, "hinted queries of apart pairs take {w} support calls");
@@ -128,10 +130,12 @@ fn check(poly: bool) {
 
 #[test]
 fn hinted_poly_superellipsoid_queries_match_cold_ones() {
-    check(false);
+    for algo in [Algorithm::Hybrid, Algorithm::Pcn, Algorithm::Gjk] {
+        check(false, algo);
+    }
 }
 
 #[test]
 fn hinted_polyhedron_queries_match_cold_ones() {
-    check(true);
+    check(true, Algorithm::Hybrid);
 }

@@ -32,11 +32,14 @@ pub struct GjkOutput {
     /// Distance between the sets (an upper bound within the tolerance; for
     /// [`GjkStatus::Separated`], the lower bound that proved the separation).
     pub distance: Real,
-    /// Closest point of `A`.
+    /// Closest point of `A` (for [`GjkStatus::Separated`]: the simplex's point so far, not the
+    /// closest one).
     pub pa: Vec3,
-    /// Closest point of `B`.
+    /// Closest point of `B` (as `pa`).
     pub pb: Vec3,
-    /// `pa − pb`, the closest point of `A ⊖ B` to the origin.
+    /// `pa − pb`, the closest point of `A ⊖ B` to the origin; for [`GjkStatus::Separated`] the
+    /// direction (from `B` to `A`) along which the separation was proved, which at the first
+    /// iteration is the start direction itself.
     pub v: Vec3,
     /// Iterations (support-point evaluations of `D`).
     pub iterations: u32,
