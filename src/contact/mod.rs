@@ -108,6 +108,13 @@ pub struct QueryStats {
     pub separation_hint: u16,
 }
 
+impl QueryStats {
+    /// A query that the separation hint alone proved apart (two support calls).
+    pub fn apart_by_hint(hint: u16, used_gjk: bool) -> Self {
+        QueryStats { support_calls: 2, used_gjk, converged: true, separation_hint: hint, ..Default::default() }
+    }
+}
+
 /// What a query knows besides the two shapes.
 #[derive(Clone, Copy, Debug)]
 pub struct PairQuery<'a, D: Dim> {

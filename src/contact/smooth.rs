@@ -4,7 +4,7 @@
 
 use super::hybrid::{self, Algorithm};
 use super::pcn::Outcome;
-use super::support::Placed;
+use super::support::{usable_warm, HintTest, Placed};
 use super::{QueryStats, Touch};
 use crate::math::{Linear, Real, Vec3, D3};
 use crate::shape::Wall;
@@ -20,22 +20,14 @@ pub fn smooth_pair(
     algo: Algorithm,
     settings: &super::NarrowPhaseSettings,
 ) -> (Option<Touch<D3>>, QueryStats) {
-    let is_warm = matches!(warm, Some(n) if n.norm_squared() > 0.5);
+    let is_warm = usable_warm(warm);
     // A pair proved apart at the last step along `hint`: try that direction first (Eq. 21); if it
     // no longer separates, the search starts as without it (the hint changes the work, never
     // the answer).
-    let mut hint_calls = 0;
-    if !is_warm {
-        match a.hint_separates(b, hint, 0.0, false) {
-            Some(true) => {
-                let stats =
-                    QueryStats { support_calls: 2, converged: true, separation_hint: hint, ..Default::default() };
-                return (None, stats);
-            }
-            Some(false) => hint_calls = 2,
-            None => {}
-        }
-    }
+    let hint_calls = match a.test_hint(b, warm, hint, 0.0, false) {
+        HintTest::Apart => return (None, QueryStats::apart_by_hint(hint, false)),
+        HintTest::Spent(n) => n,
+    };
     let c0 = a.start_normal(b, warm);
     let (out, used_gjk) = hybrid::run(a, b, &c0, algo, is_warm && warm_kink, settings);
     let mut stats = QueryStats {

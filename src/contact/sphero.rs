@@ -13,7 +13,7 @@
 use super::epa::{epa_penetration, EpaSettings};
 use super::gjk::{gjk_distance, GjkSettings, GjkStatus};
 use super::settings::SweptSettings;
-use super::support::Placed;
+use super::support::{HintTest, Placed};
 use super::{QueryStats, Touch};
 use crate::math::{Vec3, D3};
 use crate::shape::ShapeGeometry;
@@ -45,25 +45,10 @@ pub fn sphero_pair(
     let (ma, mb) = (a.margin, b.margin);
     // A pair proved apart at the last step along `hint`: try that direction first; if it no
     // longer separates the swept shapes, the search starts as without it.
-    let mut hint_calls = 0;
-    if !matches!(warm, Some(n) if n.norm_squared() > 0.5) {
-        match a.hint_separates(b, hint, ma + mb, true) {
-            Some(true) => {
-                let stats = QueryStats {
-                    iterations: 0,
-                    support_calls: 2,
-                    used_gjk: true,
-                    used_epa: false,
-                    converged: true,
-                    kink: false,
-                    separation_hint: hint,
-                };
-                return (None, stats);
-            }
-            Some(false) => hint_calls = 2,
-            None => {}
-        }
-    }
+    let hint_calls = match a.test_hint(b, warm, hint, ma + mb, true) {
+        HintTest::Apart => return (None, QueryStats::apart_by_hint(hint, true)),
+        HintTest::Spent(n) => n,
+    };
     let c0 = a.start_normal(b, warm);
     let scale = a.bound + b.bound;
     let gs = GjkSettings {

@@ -78,7 +78,7 @@ impl<'a> Placed<'a> {
     /// mass centres (`x` for coincident centres).
     pub fn start_normal(&self, other: &Placed, warm: Option<&Vec3>) -> Vec3 {
         match warm {
-            Some(n) if n.norm_squared() > 0.5 => *n,
+            Some(n) if usable_warm(warm) => *n,
             _ => {
                 let d = other.centre - self.centre;
                 let l = d.norm();
@@ -91,22 +91,27 @@ impl<'a> Placed<'a> {
         }
     }
 
-    /// Does the packed direction `hint` ([`super::encode_direction`], from this shape to `other`)
-    /// still separate the two? `Some(true)` when it proves them apart by more than `gap` (the
-    /// kernels' margins, or 0): `h·(S_other(−h) − S_self(h)) > gap`; `Some(false)` when it does not
-    /// (two support calls spent); `None` without a usable hint (0, or pointing away from `other`'s
-    /// centre, which no separating direction of convex shapes does). `kernels`: test the kernels.
-    pub fn hint_separates(&self, other: &Placed, hint: u16, gap: Real, kernels: bool) -> Option<bool> {
-        let h = super::decode_direction(hint)?;
-        if h.dot(&(other.centre - self.centre)) <= 0.0 {
-            return None;
-        }
+    /// First test of a query without a warm contact normal: does the packed direction `hint`
+    /// ([`super::encode_direction`], from this shape to `other`) still separate the two by more
+    /// than `gap` (the kernels' margins, or 0), `h·(S_other(−h) − S_self(h)) > gap`? `kernels`:
+    /// test the kernels. A hint pointing away from `other`'s centre is not tried (no separating
+    /// direction of convex shapes does), nor is one with a usable `warm` normal.
+    pub fn test_hint(&self, other: &Placed, warm: Option<&Vec3>, hint: u16, gap: Real, kernels: bool) -> HintTest {
+        let Some(h) =
+            super::decode_direction(hint).filter(|h| !usable_warm(warm) && h.dot(&(other.centre - self.centre)) > 0.0)
+        else {
+            return HintTest::Spent(0);
+        };
         let (sa, sb) = if kernels {
             (self.kernel_support(&h), other.kernel_support(&-h))
         } else {
             (self.support(&h), other.support(&-h))
         };
-        Some((sb - sa).dot(&h) > gap)
+        if (sb - sa).dot(&h) > gap {
+            HintTest::Apart
+        } else {
+            HintTest::Spent(2)
+        }
     }
 
     /// World support point of the kernel along `n` (the shape without its [`Placed::margin`]).
@@ -143,4 +148,19 @@ impl<'a> Placed<'a> {
     pub fn for_each_face_sample(&self, mut f: impl FnMut(Vec3)) {
         self.shape.for_each_face_sample(&mut |x| f(self.origin + self.rot * x));
     }
+}
+
+/// Is `warm` a normal a query can start from (a unit vector, not a zero placeholder)?
+#[inline]
+pub fn usable_warm(warm: Option<&Vec3>) -> bool {
+    matches!(warm, Some(n) if n.norm_squared() > 0.5)
+}
+
+/// What [`Placed::test_hint`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HintTest {
+    /// The hint proves the pair apart (2 support calls spent).
+    Apart,
+    /// The search must run; this many support calls were spent on the hint (0 or 2).
+    Spent(u32),
 }
